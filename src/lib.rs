@@ -20,6 +20,7 @@ pub mod gear_mesh;
 pub mod load_coupling;
 pub mod mesh_stiffness;
 pub mod modal;
+pub mod modal_reduction;
 pub mod newmark;
 pub mod rayleigh;
 #[cfg(feature = "fmi")]

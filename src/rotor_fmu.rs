@@ -70,6 +70,14 @@ pub const MAX_CONFIG_BYTES: u64 = 16 << 20;
 /// rebuild the model, so larger values are refused rather than stall the master.
 pub const MAX_SHAFT_ELEMENTS: i32 = 64;
 
+/// Largest `shaft.elements` with a modal reduction (`solver.reduction` > 0): the build
+/// then needs no dense eigen-analysis (subspace iteration on the banded structure; 128
+/// elements, 1,548 DOF, build in ≈ 1 s).
+pub const MAX_REDUCED_SHAFT_ELEMENTS: i32 = 128;
+
+/// Largest `solver.reduction` (number of modes).
+pub const MAX_REDUCTION_MODES: i32 = 1000;
+
 /// Number of `modal.f*` calculated parameters.
 const MODAL_COUNT: usize = 10;
 
@@ -152,12 +160,18 @@ impl Params<'_> {
 fn stage_from_parameters(p: &Params<'_>, nominal_torque: f64) -> Result<StageParams, String> {
     let paper = StageParams::paper();
     let elements = p.0.integer(VR_SHAFT_ELEMENTS);
-    if !(2..=MAX_SHAFT_ELEMENTS).contains(&elements) || elements % 2 != 0 {
+    let max = if p.0.integer(VR_SOLVER_REDUCTION) > 0 {
+        MAX_REDUCED_SHAFT_ELEMENTS
+    } else {
+        MAX_SHAFT_ELEMENTS
+    };
+    if !(2..=max).contains(&elements) || elements % 2 != 0 {
         return Err(bad(
             "shaft.elements",
             elements,
             &format!(
-                "must be even and in [2, {MAX_SHAFT_ELEMENTS}] (each gear sits at the middle node of its shaft)"
+                "must be even and in [2, {max}] (each gear sits at the middle node of its shaft; \
+                 up to {MAX_REDUCED_SHAFT_ELEMENTS} with solver.reduction > 0)"
             ),
         ));
     }
@@ -417,6 +431,14 @@ impl FmuModel for RotorFmu {
                 "must lie in (0, 1]",
             )?,
         };
+        let reduction = params.integer(VR_SOLVER_REDUCTION);
+        if !(0..=MAX_REDUCTION_MODES).contains(&reduction) {
+            return Err(bad(
+                "solver.reduction",
+                reduction,
+                &format!("must be 0 (full model) or a number of modes in [1, {MAX_REDUCTION_MODES}]"),
+            ));
+        }
         let gamma = p.finite(VR_NEWMARK_GAMMA, "newmark.gamma")?;
         let beta = p.finite(VR_NEWMARK_BETA, "newmark.beta")?;
         let options = SimulationOptions {
@@ -432,6 +454,7 @@ impl FmuModel for RotorFmu {
             damping_f_j: p.non_negative(VR_DAMPING_F_J, "damping.f_j")?,
             unbalance_model,
             paper_faithful: faithful == 1,
+            reduction: reduction as usize,
             ..SimulationOptions::default()
         };
         let config = params.string(VR_MODEL_CONFIG).trim();
@@ -618,7 +641,8 @@ impl FmuModel for RotorFmu {
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         let n = self.sim.model().dof_count();
-        let state = decode_state(bytes, n)?;
+        let r = self.sim.reduction().map_or(0, |b| b.r);
+        let state = decode_state(bytes, n, r)?;
         self.sim.restore(state).map_err(|e| e.to_string())?;
         self.invalidate();
         Ok(())
@@ -659,21 +683,23 @@ impl RotorFmu {
     }
 }
 
-/// Format tag and version of the encoded state ("HGRS", version 1).
+/// Format tag and version of the encoded state ("HGRS", version 2).
 const STATE_TAG: [u8; 4] = *b"HGRS";
-const STATE_VERSION: u32 = 1;
-/// Header: tag, version, DOF count n (u64); then 8 scalars; then q, q̇, q̈ (n each).
-const STATE_HEADER: usize = 4 + 4 + 8;
+const STATE_VERSION: u32 = 2;
+/// Header: tag, version, DOF count n (u64), reduced coordinates r (u64); then 8 scalars;
+/// then q, q̇, q̈ (n each) and η, η̇, η̈ (r each).
+const STATE_HEADER: usize = 4 + 4 + 8 + 8;
 const STATE_SCALARS: usize = 8;
 
-/// Size in bytes of the encoded state of an `n`-DOF model.
-pub fn encoded_state_len(n: usize) -> usize {
-    STATE_HEADER + 8 * (STATE_SCALARS + 3 * n)
+/// Size in bytes of the encoded state of an `n`-DOF model with `r` reduced coordinates.
+pub fn encoded_state_len(n: usize, r: usize) -> usize {
+    STATE_HEADER + 8 * (STATE_SCALARS + 3 * n + 3 * r)
 }
 
-/// Appends `state` in the FMU's binary form: `"HGRS"`, version u32 = 1, n u64, then f64
-/// time, driver_angle, last_step, torque, speed, torque_rate, speed_rate, u64 steps, then
-/// q, q̇, q̈ (n f64 each); all little endian, every float by its bits (exact).
+/// Appends `state` in the FMU's binary form: `"HGRS"`, version u32 = 2, n u64, r u64, then
+/// f64 time, driver_angle, last_step, torque, speed, torque_rate, speed_rate, u64 steps,
+/// then q, q̇, q̈ (n f64 each) and the reduced η, η̇, η̈ (r each, r = 0 without a modal
+/// reduction); all little endian, every float by its bits (exact).
 pub fn encode_state(state: &SimState, out: &mut Vec<u8>) {
     // Exhaustive destructuring: a new SimState field does not compile until it is encoded.
     let SimState {
@@ -685,12 +711,15 @@ pub fn encode_state(state: &SimState, out: &mut Vec<u8>) {
         inputs,
         steps,
         last_step,
+        modal,
     } = state;
     let n = q.len();
-    out.reserve(encoded_state_len(n));
+    let r = modal.len() / 3;
+    out.reserve(encoded_state_len(n, r));
     out.extend_from_slice(&STATE_TAG);
     out.extend_from_slice(&STATE_VERSION.to_le_bytes());
     out.extend_from_slice(&(n as u64).to_le_bytes());
+    out.extend_from_slice(&(r as u64).to_le_bytes());
     for x in [
         *time,
         *driver_angle,
@@ -703,17 +732,17 @@ pub fn encode_state(state: &SimState, out: &mut Vec<u8>) {
         out.extend_from_slice(&x.to_le_bytes());
     }
     out.extend_from_slice(&steps.to_le_bytes());
-    for v in [q, qd, qdd] {
+    for v in [q, qd, qdd, modal] {
         for x in v {
             out.extend_from_slice(&x.to_le_bytes());
         }
     }
 }
 
-/// Decodes [`encode_state`]'s bytes of an `n`-DOF model; wrong tag, version, DOF count or
-/// size is an error naming what differs.
-pub fn decode_state(bytes: &[u8], n: usize) -> Result<SimState, String> {
-    let expected = encoded_state_len(n);
+/// Decodes [`encode_state`]'s bytes of an `n`-DOF model with `r` reduced coordinates;
+/// wrong tag, version, DOF count, reduction or size is an error naming what differs.
+pub fn decode_state(bytes: &[u8], n: usize, r: usize) -> Result<SimState, String> {
+    let expected = encoded_state_len(n, r);
     if bytes.len() < STATE_HEADER {
         return Err(format!(
             "rotor state has {} bytes, expected {expected}",
@@ -734,6 +763,13 @@ pub fn decode_state(bytes: &[u8], n: usize) -> Result<SimState, String> {
     if dofs != n as u64 {
         return Err(format!(
             "rotor state of a {dofs}-DOF model, this model has {n} DOF"
+        ));
+    }
+    let reduced = u64::from_le_bytes(word(16));
+    if reduced != r as u64 {
+        return Err(format!(
+            "rotor state with {reduced} reduced coordinates, this model has {r} \
+             (solver.reduction differs)"
         ));
     }
     if bytes.len() != expected {
@@ -761,6 +797,7 @@ pub fn decode_state(bytes: &[u8], n: usize) -> Result<SimState, String> {
         q: vec(STATE_SCALARS),
         qd: vec(STATE_SCALARS + n),
         qdd: vec(STATE_SCALARS + 2 * n),
+        modal: (0..3 * r).map(|i| f(STATE_SCALARS + 3 * n + i)).collect(),
     })
 }
 
@@ -807,8 +844,8 @@ mod tests {
         let mut bytes = Vec::new();
         m.save_state(&mut bytes);
         let n = m.sim.model().dof_count();
-        assert_eq!(bytes.len(), encoded_state_len(n));
-        let decoded = decode_state(&bytes, n).unwrap();
+        assert_eq!(bytes.len(), encoded_state_len(n, 0));
+        let decoded = decode_state(&bytes, n, 0).unwrap();
         assert_eq!(&decoded, m.sim.state());
         let mut again = Vec::new();
         encode_state(&decoded, &mut again);

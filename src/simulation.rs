@@ -18,6 +18,8 @@
 //! global matrices and the full eccentric terms, and LU-factors K̄ (faer, the paper's
 //! algorithm). It shares no solver code with the fast path and is its oracle.
 
+use std::cell::OnceCell;
+
 use faer::Mat;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -28,10 +30,14 @@ use crate::error::{AnalysisError, SpecError};
 use crate::gear_mesh::GearMesh;
 use crate::load_coupling::coupling_torque;
 use crate::modal::{complex_modes, undamped_modes};
+use crate::modal_reduction::{Structure, reduction_basis};
 use crate::newmark::{NewmarkConstants, NewmarkParams};
 use crate::rayleigh::Rayleigh;
 use crate::rotor_model::{RotorModel, dof, global_dof};
 use crate::spec::RotorSpec;
+
+mod reduced;
+use reduced::Reduced;
 
 /// Which linear solver advances the state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -71,6 +77,12 @@ pub struct SimulationOptions {
     pub initial: InitialCondition,
     /// A displacement or rotation beyond this [m or rad] counts as divergence.
     pub divergence_limit: f64,
+    /// Modal reduction: 0 = the full finite-element model; m ≥ 1 = the lowest m modes of
+    /// the constant structure plus static attachment vectors at the gear, drive, bearing
+    /// and load-coupling DOFs ([`crate::modal_reduction`]), the time-varying mesh and
+    /// eccentric terms applied exactly in the reduced coordinates.
+    #[serde(default)]
+    pub reduction: usize,
 }
 
 impl Default for SimulationOptions {
@@ -86,6 +98,7 @@ impl Default for SimulationOptions {
             solver: SolverKind::Fast,
             initial: InitialCondition::Static,
             divergence_limit: 1e3,
+            reduction: 0,
         }
     }
 }
@@ -120,6 +133,10 @@ pub struct SimState {
     /// Internal step size of the last `advance_to` [s] (reused when a master's rounding
     /// makes the next communication step differ from it by < 1e-9).
     pub last_step: f64,
+    /// With a modal reduction: the reduced coordinates η, η̇, η̈ (r each; q = T η is
+    /// derived from them); empty for the full model.
+    #[serde(default)]
+    pub modal: Vec<f64>,
 }
 
 /// A failed step: the state before it is kept.
@@ -214,6 +231,9 @@ struct Work {
     cap: Vec<f64>,
     bty: Vec<f64>,
     x: Vec<f64>,
+    /// Per unbalance: (θ̃x, ṽθx, θx now) in, the load on (x, y, z, θx) out.
+    ecc_state: Vec<[f64; 3]>,
+    ecc_loads: Vec<[f64; 4]>,
 }
 
 /// Outputs at the current state.
@@ -273,6 +293,10 @@ pub struct Simulation {
     caches: Vec<FastCache>,
     factorizations: u64,
     work: Work,
+    /// The reduced-coordinate solver (options.reduction > 0).
+    reduced: Option<Box<Reduced>>,
+    /// With a reduction, the physical state q = T η, derived on demand.
+    physical: OnceCell<SimState>,
 }
 
 impl Simulation {
@@ -352,53 +376,11 @@ impl Simulation {
                 }
             }
         }
-        // Natural frequencies of the coupled system (mean mesh): at rest for the Rayleigh
-        // band, and with the gyroscopic terms at the start speed (MODEL.md's modal.f*).
-        let k_coupled = &model.stiffness + model.mean_mesh_stiffness();
-        let modes = undamped_modes(m0_dense.as_ref(), k_coupled.as_ref())?;
-        let rest_frequencies = modes.frequencies_hz();
-        let spin = |d: usize| {
-            let r = spec.speed_ratio(model.shaft_of_dof(d)) * speed.signum();
-            if r < 0.0 { -1.0 } else { 1.0 }
-        };
-        let gyro = &model.gyroscopic * faer::Scale(speed);
-        let natural_frequencies: Vec<f64> =
-            complex_modes(m0_dense.as_ref(), k_coupled.as_ref(), gyro.as_ref(), spin)?
-                .iter()
-                .map(|m| m.frequency_hz)
-                .collect();
-        let two_pi = 2.0 * std::f64::consts::PI;
-        let mesh_freq = |omega: f64| {
-            model
-                .mesh
-                .as_ref()
-                .map_or(0.0, |m| m.z1 * omega.abs() / two_pi)
-        };
-        let f_i = if options.damping_f_i > 0.0 {
-            options.damping_f_i
-        } else {
-            rest_frequencies.first().copied().unwrap_or(1.0)
-        };
-        let f_j = if options.damping_f_j > 0.0 {
-            options.damping_f_j
-        } else if mesh_freq(speed) > 0.0 {
-            mesh_freq(speed)
-        } else {
-            20.0 * f_i
-        };
-        let rayleigh = Rayleigh::from_band(options.damping_ratio, two_pi * f_i, two_pi * f_j)?;
-        let dt = if options.dt > 0.0 {
-            options.dt
-        } else {
-            let f = mesh_freq(speed.abs().max(1000.0 * two_pi / 60.0));
-            if f > 0.0 { 1.0 / (20.0 * f) } else { 1e-4 }
-        };
-        let c0_dense =
-            rayleigh.matrix(model.mass.as_ref(), model.stiffness.as_ref()) + &model.damping;
+        // Rayleigh damping αM + βK has the sparsity of M and K: the layout needs no C yet.
         let (perm, sizes) = solver_order(spec);
         let mats = [
             m0_dense.as_ref(),
-            c0_dense.as_ref(),
+            model.damping.as_ref(),
             model.gyroscopic.as_ref(),
             model.stiffness.as_ref(),
         ];
@@ -432,20 +414,109 @@ impl Simulation {
             .iter()
             .map(|u| [0, 1, 2, 3].map(|a| iperm[global_dof(u.node, a)]))
             .collect();
+        let drive_dof = global_dof(spec.drive_node, dof::THETA_X);
+        let m0 = band(&m0_dense);
+        let k0 = band(&model.stiffness);
+        let g = band(&model.gyroscopic);
+        // Natural frequencies of the coupled system (mean mesh): at rest for the Rayleigh
+        // band, and with the gyroscopic terms at the start speed (MODEL.md's modal.f*);
+        // with a reduction, those of the reduced system (no O(n³) analysis).
+        let (basis, rest_frequencies, natural_frequencies) = if options.reduction > 0 {
+            let v: Vec<f64> = model
+                .mesh
+                .as_ref()
+                .map_or(vec![], |m| m.v.iter().copied().collect());
+            let structure = Structure {
+                n,
+                m0: &m0,
+                k0: &k0,
+                mesh: model
+                    .mesh
+                    .as_ref()
+                    .map(|m| (&mesh_idx[..], &v[..], m.mean_normal_stiffness())),
+            };
+            let attach = attachment_dofs(spec, &iperm);
+            let basis = reduction_basis(&structure, options.reduction, &attach)?;
+            let g_r = reduced::project(&g, &basis);
+            let (rest, at_speed) = reduced::frequencies(&basis, &g_r, speed)?;
+            (Some((basis, g_r)), rest, at_speed)
+        } else {
+            let k_coupled = &model.stiffness + model.mean_mesh_stiffness();
+            let modes = undamped_modes(m0_dense.as_ref(), k_coupled.as_ref())?;
+            let spin = |d: usize| {
+                let r = spec.speed_ratio(model.shaft_of_dof(d)) * speed.signum();
+                if r < 0.0 { -1.0 } else { 1.0 }
+            };
+            let gyro = &model.gyroscopic * faer::Scale(speed);
+            let at_speed: Vec<f64> =
+                complex_modes(m0_dense.as_ref(), k_coupled.as_ref(), gyro.as_ref(), spin)?
+                    .iter()
+                    .map(|m| m.frequency_hz)
+                    .collect();
+            (None, modes.frequencies_hz(), at_speed)
+        };
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let mesh_freq = |omega: f64| {
+            model
+                .mesh
+                .as_ref()
+                .map_or(0.0, |m| m.z1 * omega.abs() / two_pi)
+        };
+        let f_i = if options.damping_f_i > 0.0 {
+            options.damping_f_i
+        } else {
+            rest_frequencies.first().copied().unwrap_or(1.0)
+        };
+        let f_j = if options.damping_f_j > 0.0 {
+            options.damping_f_j
+        } else if mesh_freq(speed) > 0.0 {
+            mesh_freq(speed)
+        } else {
+            20.0 * f_i
+        };
+        let rayleigh = Rayleigh::from_band(options.damping_ratio, two_pi * f_i, two_pi * f_j)?;
+        let dt = if options.dt > 0.0 {
+            options.dt
+        } else {
+            let f = mesh_freq(speed.abs().max(1000.0 * two_pi / 60.0));
+            if f > 0.0 { 1.0 / (20.0 * f) } else { 1e-4 }
+        };
+        let c0_dense =
+            rayleigh.matrix(model.mass.as_ref(), model.stiffness.as_ref()) + &model.damping;
+        let c0 = band(&c0_dense);
         let rank =
             usize::from(model.mesh.is_some()) + if dynamic { 3 * unbalances.len() } else { 0 };
-        let drive_dof = global_dof(spec.drive_node, dof::THETA_X);
+        let reduced = basis.map(|(basis, g_r)| {
+            let v: Vec<f64> = model
+                .mesh
+                .as_ref()
+                .map_or(vec![], |m| m.v.iter().copied().collect());
+            Box::new(Reduced::new(
+                basis,
+                g_r,
+                &k0,
+                &c0,
+                iperm[drive_dof],
+                model.mesh.as_ref().map(|_| (&mesh_idx[..], &v[..])),
+                &ecc_idx,
+                dynamic,
+            ))
+        });
         let inputs = Inputs {
             torque,
             speed,
             torque_rate: 0.0,
             speed_rate: 0.0,
         };
+        let (full_n, modal_n) = match &reduced {
+            Some(red) => (0, 3 * red.size()),
+            None => (n, 0),
+        };
         let mut sim = Simulation {
-            m0: band(&m0_dense),
-            c0: band(&c0_dense),
-            g: band(&model.gyroscopic),
-            k0: band(&model.stiffness),
+            m0,
+            c0,
+            g,
+            k0,
             m0_dense,
             c0_dense,
             perm,
@@ -458,18 +529,18 @@ impl Simulation {
             dt,
             rayleigh,
             natural_frequencies,
-            unbalances,
             drive_dof,
             rank,
             state: SimState {
                 time: 0.0,
-                q: vec![0.0; n],
-                qd: vec![0.0; n],
-                qdd: vec![0.0; n],
+                q: vec![0.0; full_n],
+                qd: vec![0.0; full_n],
+                qdd: vec![0.0; full_n],
                 driver_angle: 0.0,
                 inputs,
                 steps: 0,
                 last_step: 0.0,
+                modal: vec![0.0; modal_n],
             },
             caches: Vec::new(),
             factorizations: 0,
@@ -485,12 +556,30 @@ impl Simulation {
                 cap: vec![0.0; rank * rank],
                 bty: vec![0.0; rank],
                 x: vec![0.0; rank],
+                ecc_state: vec![[0.0; 3]; unbalances.len()],
+                ecc_loads: vec![[0.0; 4]; unbalances.len()],
             },
+            unbalances,
+            reduced,
+            physical: OnceCell::new(),
         };
         if sim.options.initial == InitialCondition::Static {
-            sim.state.q = sim.static_solution(torque)?;
+            match &sim.reduced {
+                None => sim.state.q = sim.static_solution(torque)?,
+                Some(red) => {
+                    let eta = red.static_coordinates(torque)?;
+                    sim.state.modal[..eta.len()].copy_from_slice(&eta);
+                }
+            }
         }
-        sim.state.qdd = sim.consistent_acceleration()?;
+        let acc = sim.consistent_acceleration()?;
+        match &sim.reduced {
+            None => sim.state.qdd = acc,
+            Some(red) => {
+                let r = red.size();
+                sim.state.modal[2 * r..].copy_from_slice(&acc);
+            }
+        }
         Ok(sim)
     }
 
@@ -504,17 +593,26 @@ impl Simulation {
         solve_dense(k, f)
     }
 
-    /// q̈(0) from M q̈ = F − C q̇ − K q at the current state.
+    /// q̈(0) (η̈(0) with a reduction) from M q̈ = F − C q̇ − K q at the current state.
     fn consistent_acceleration(&self) -> Result<Vec<f64>, AnalysisError> {
-        let n = self.model.dof_count();
         let st = &self.state;
-        let sys = self.dense_system(st.driver_angle, &st.inputs);
-        let q = col(&st.q);
-        let qd = col(&st.qd);
+        let (sys, q, qd) = match &self.reduced {
+            None => (
+                self.dense_system(st.driver_angle, &st.inputs, &st.q),
+                col(&st.q),
+                col(&st.qd),
+            ),
+            Some(red) => {
+                let r = red.size();
+                (
+                    red.system(self, st.driver_angle, &st.inputs, &st.modal[..r]),
+                    col(&st.modal[..r]),
+                    col(&st.modal[r..2 * r]),
+                )
+            }
+        };
         let rhs = col(&sys.f) - &sys.c * &qd - &sys.k * &q;
-        let acc = solve_dense(sys.m, rhs)?;
-        debug_assert_eq!(acc.len(), n);
-        Ok(acc)
+        solve_dense(sys.m, rhs)
     }
 
     pub fn model(&self) -> &RotorModel {
@@ -540,19 +638,40 @@ impl Simulation {
         &self.natural_frequencies
     }
 
+    /// The state. With a reduction its q, q̇, q̈ = T (η, η̇, η̈) are formed on the first
+    /// call after a change (O(n r)); the steps themselves never touch n-vectors.
     pub fn state(&self) -> &SimState {
-        &self.state
+        match &self.reduced {
+            None => &self.state,
+            Some(red) => self
+                .physical
+                .get_or_init(|| red.physical(&self.state, &self.perm)),
+        }
+    }
+
+    /// The state for a change (drops the derived physical state).
+    fn state_mut(&mut self) -> &mut SimState {
+        self.physical.take();
+        &mut self.state
+    }
+
+    /// The modal reduction's size r (0 for the full model) and its basis.
+    pub fn reduction(&self) -> Option<&crate::modal_reduction::ReductionBasis> {
+        self.reduced.as_ref().map(|r| r.basis())
     }
 
     /// Number of factorizations of K̄0 so far (fast path).
     pub fn factorizations(&self) -> u64 {
-        self.factorizations
+        self.reduced
+            .as_ref()
+            .map_or(self.factorizations, |r| r.factorizations())
     }
 
-    /// Replace the state (e.g. an FMU state restore). The vectors must have n entries.
-    pub fn restore(&mut self, state: SimState) -> Result<(), StepError> {
+    /// Replace the state (e.g. an FMU state restore). The vectors must have n entries;
+    /// with a reduction, a state carrying its 3r reduced coordinates is taken as is (exact
+    /// round trip), one with only q, q̇, q̈ is projected: η = TᵀM0 q.
+    pub fn restore(&mut self, mut state: SimState) -> Result<(), StepError> {
         let n = self.model.dof_count();
-        let ok = state.q.len() == n && state.qd.len() == n && state.qdd.len() == n;
         let finite = state.time.is_finite()
             && state.driver_angle.is_finite()
             && state
@@ -560,13 +679,35 @@ impl Simulation {
                 .iter()
                 .chain(&state.qd)
                 .chain(&state.qdd)
+                .chain(&state.modal)
                 .all(|v| v.is_finite());
+        let full = state.q.len() == n && state.qd.len() == n && state.qdd.len() == n;
+        let ok = match &self.reduced {
+            None => full && state.modal.is_empty(),
+            Some(red) => {
+                let r = red.size();
+                if state.modal.len() == 3 * r {
+                    true
+                } else if full && state.modal.is_empty() {
+                    state.modal = red.project(&state, &self.m0, &self.iperm);
+                    true
+                } else {
+                    false
+                }
+            }
+        };
         if !ok || !finite {
+            let r = self.reduced.as_ref().map_or(0, |red| red.size());
             return Err(StepError::InvalidStep(format!(
-                "state does not fit this model ({n} DOF, finite values)"
+                "state does not fit this model ({n} DOF, {r} reduced coordinates, finite values)"
             )));
         }
-        self.state = state;
+        if self.reduced.is_some() {
+            state.q.clear();
+            state.qd.clear();
+            state.qdd.clear();
+        }
+        *self.state_mut() = state;
         Ok(())
     }
 
@@ -583,7 +724,7 @@ impl Simulation {
                 "inputs must be finite: {inputs:?}"
             )));
         }
-        self.state.inputs = inputs;
+        self.state_mut().inputs = inputs;
         Ok(())
     }
 
@@ -607,7 +748,7 @@ impl Simulation {
         if (h - self.state.last_step).abs() <= 1e-9 * self.state.last_step {
             h = self.state.last_step;
         }
-        self.state.last_step = h;
+        self.state_mut().last_step = h;
         for k in 0..steps {
             self.step(h)?;
             if k + 1 == steps {
@@ -622,6 +763,7 @@ impl Simulation {
         if !(h.is_finite() && h > 0.0) {
             return Err(StepError::InvalidStep(format!("step size {h}")));
         }
+        self.physical.take();
         let st = &self.state;
         let inp = st.inputs;
         let next = Inputs {
@@ -631,51 +773,60 @@ impl Simulation {
         };
         let angle = st.driver_angle + inp.speed * h + 0.5 * inp.speed_rate * h * h;
         let nc = NewmarkConstants::new(h, self.options.newmark);
+        let time = st.time + h;
+        let step_no = st.steps + 1;
+        if let Some(mut red) = self.reduced.take() {
+            let result = red.advance(self, &nc, angle, &next, time, step_no);
+            if result.is_ok() {
+                red.swap_state(&mut self.state.modal);
+            }
+            self.reduced = Some(red);
+            result?;
+        } else {
+            self.full_step(&nc, angle, &next, time, step_no)?;
+        }
+        let st = &mut self.state;
+        st.time = time;
+        st.driver_angle = angle;
+        st.inputs = next;
+        st.steps = step_no;
+        Ok(())
+    }
+
+    /// One step of the full model: q, q̇, q̈ updated or, on failure, left as they were.
+    fn full_step(
+        &mut self,
+        nc: &NewmarkConstants,
+        angle: f64,
+        next: &Inputs,
+        time: f64,
+        step_no: u64,
+    ) -> Result<(), StepError> {
         match self.options.solver {
-            SolverKind::Fast => self.fast_increment(&nc, angle, &next)?,
+            SolverKind::Fast => self.fast_increment(nc, angle, next)?,
             SolverKind::DenseReference => {
-                let dq = self.dense_increment(&nc, angle, &next)?;
+                let dq = self.dense_increment(nc, angle, next)?;
                 self.work.dq.copy_from_slice(&dq);
             }
         }
         let st = &self.state;
-        let time = st.time + h;
         let w = &mut self.work;
         w.q.copy_from_slice(&st.q);
         w.qd.copy_from_slice(&st.qd);
         w.qdd.copy_from_slice(&st.qdd);
         nc.update(&mut w.q, &mut w.qd, &mut w.qdd, &w.dq);
-        let limit = self.options.divergence_limit;
-        if let Some((i, v)) =
-            w.q.iter()
-                .enumerate()
-                .find(|(_, v)| !v.is_finite() || v.abs() > limit)
-        {
-            return Err(StepError::Diverged {
-                time,
-                step: st.steps + 1,
-                reason: format!(
-                    "DOF {i} (node {}, local {}) = {v:e} beyond the limit {limit} or not finite",
-                    i / 6 + 1,
-                    i % 6
-                ),
-            });
-        }
-        if w.qd.iter().chain(&w.qdd).any(|v| !v.is_finite()) {
-            return Err(StepError::Diverged {
-                time,
-                step: st.steps + 1,
-                reason: "non-finite velocity or acceleration".into(),
-            });
-        }
+        check_divergence(
+            &w.q,
+            &w.qd,
+            &w.qdd,
+            self.options.divergence_limit,
+            time,
+            step_no,
+        )?;
         let st = &mut self.state;
         std::mem::swap(&mut st.q, &mut w.q);
         std::mem::swap(&mut st.qd, &mut w.qd);
         std::mem::swap(&mut st.qdd, &mut w.qdd);
-        st.time = time;
-        st.driver_angle = angle;
-        st.inputs = next;
-        st.steps += 1;
         Ok(())
     }
 
@@ -725,46 +876,36 @@ impl Simulation {
         let cache = &self.caches[ci];
         BlockBand::sub_mul2(&self.k0, &cache.c_eff, &w.qt, &w.vt, rhs);
         // S(t) and the time-varying parts of K and C in the load.
-        w.s.iter_mut().for_each(|v| *v = 0.0);
-        let mut col0 = 0;
-        if let Some(mesh) = &self.model.mesh {
-            let kn = mesh.normal_stiffness(mesh.mesh_phase(angle));
-            w.s[0] = bdt2 * kn + gdt * mesh.damping;
+        let mesh = self.model.mesh.as_ref();
+        let mesh_pred = mesh.map_or((0.0, 0.0), |m| {
             let (mut d, mut dv) = (0.0, 0.0);
-            for (&k, &v) in self.mesh_idx.iter().zip(mesh.v.iter()) {
+            for (&k, &v) in self.mesh_idx.iter().zip(m.v.iter()) {
                 d += v * w.qt[k];
                 dv += v * w.vt[k];
             }
-            let load = kn * d + mesh.damping * dv;
-            for (&k, &v) in self.mesh_idx.iter().zip(mesh.v.iter()) {
+            (d, dv)
+        });
+        for (e, idx) in w.ecc_state.iter_mut().zip(&self.ecc_idx) {
+            *e = [w.qt[idx[3]], w.vt[idx[3]], st.q[self.perm[idx[3]]]];
+        }
+        let ctx = VaryingContext {
+            mesh,
+            unbalances: &self.unbalances,
+            options: &self.options,
+            angle,
+            next,
+            bdt2,
+            gdt,
+        };
+        let load = varying_terms(&ctx, mesh_pred, &w.ecc_state, r, &mut w.s, &mut w.ecc_loads);
+        if let Some(m) = mesh {
+            for (&k, &v) in self.mesh_idx.iter().zip(m.v.iter()) {
                 rhs[k] -= v * load;
             }
-            col0 = 1;
         }
-        let dynamic = self.options.unbalance_model == UnbalanceModel::Dynamic;
-        for (g, (u, idx)) in self.unbalances.iter().zip(&self.ecc_idx).enumerate() {
-            let (th, thd, thdd) = Self::nominal(u, angle, next);
-            let twist = u.reference_twist(self.options.unbalance_model, &st.q);
-            let lr =
-                u.linearized(twist)
-                    .varying_low_rank(th, thd, thdd, self.options.paper_faithful);
-            if !dynamic {
-                rhs[idx[1]] += lr.f[1];
-                rhs[idx[2]] += lr.f[2];
-                continue;
-            }
-            // ΔC and ΔK live in the θx column only (their ThetaCross rows are zero).
-            let (qx, vx) = (w.qt[idx[3]] - twist, w.vt[idx[3]]);
+        for (l, idx) in w.ecc_loads.iter().zip(&self.ecc_idx) {
             for i in 0..4 {
-                rhs[idx[i]] += lr.f[i] - lr.c.col[i] * vx - lr.k.col[i] * qx;
-            }
-            // S block on (y, z, θx): βΔt²·(a0 ΔM + a1 ΔC + ΔK) = ΔM + γΔt ΔC + βΔt² ΔK.
-            let e = lr.effective(1.0 / bdt2, gdt / bdt2).to_matrix();
-            let c0 = col0 + 3 * g;
-            for j in 0..3 {
-                for i in 0..3 {
-                    w.s[(c0 + j) * r + c0 + i] = bdt2 * e[(1 + i, 1 + j)];
-                }
+                rhs[idx[i]] += l[i];
             }
         }
         // y0 = M*0⁻¹ f; q̈ = y0 − Z (I + S BᵀZ)⁻¹ S Bᵀ y0.
@@ -773,14 +914,9 @@ impl Simulation {
             self.basis_transpose_times_rhs();
             let w = &mut self.work;
             let cache = &self.caches[ci];
-            for i in 0..r {
-                w.x[i] = (0..r).map(|j| w.s[j * r + i] * w.bty[j]).sum();
-                for j in 0..r {
-                    let sbz: f64 = (0..r).map(|k| w.s[k * r + i] * cache.btz[j * r + k]).sum();
-                    w.cap[j * r + i] = sbz + if i == j { 1.0 } else { 0.0 };
-                }
-            }
-            if !small_solve(&mut w.cap, &mut w.x, r) {
+            let col0 = usize::from(self.model.mesh.is_some());
+            let pair = (&mut w.cap[..], &mut w.x[..]);
+            if !woodbury_coefficients(&w.s, &cache.btz, &w.bty, pair, r, col0) {
                 return Err(StepError::Singular {
                     time: self.state.time,
                 });
@@ -900,7 +1036,7 @@ impl Simulation {
 
     /// Dense M, C, K and F of the whole system at a driver angle and inputs (reference),
     /// the eccentric elements linearized about the current twist.
-    fn dense_system(&self, angle: f64, inputs: &Inputs) -> DenseSystem {
+    fn dense_system(&self, angle: f64, inputs: &Inputs, q: &[f64]) -> DenseSystem {
         let n = self.model.dof_count();
         let mut m = self.model.mass.clone();
         let mut c = &self.c0_dense + &self.model.gyroscopic * faer::Scale(inputs.speed);
@@ -913,7 +1049,7 @@ impl Simulation {
         }
         for u in &self.unbalances {
             let (th, thd, thdd) = Self::nominal(u, angle, inputs);
-            let twist = u.reference_twist(self.options.unbalance_model, &self.state.q);
+            let twist = u.reference_twist(self.options.unbalance_model, q);
             let t = u.linearized(twist).terms(
                 self.options.unbalance_model,
                 th,
@@ -942,20 +1078,15 @@ impl Simulation {
         angle: f64,
         next: &Inputs,
     ) -> Result<Vec<f64>, StepError> {
-        let sys = self.dense_system(angle, next);
-        let a = nc.a;
         let st = &self.state;
-        let (q, qd, qdd) = (col(&st.q), col(&st.qd), col(&st.qdd));
-        let wm = &qd * faer::Scale(a[2]) + &qdd * faer::Scale(a[3]);
-        let wc = &qd * faer::Scale(a[4]) + &qdd * faer::Scale(a[5]);
-        let rhs = col(&sys.f) - &sys.k * &q + &sys.m * &wm + &sys.c * &wc;
-        let kbar = &sys.k + &sys.m * faer::Scale(a[0]) + &sys.c * faer::Scale(a[1]);
-        solve_dense(kbar, rhs).map_err(|_| StepError::Singular { time: st.time })
+        let sys = self.dense_system(angle, next, &st.q);
+        newmark_dense(&sys, nc, &st.q, &st.qd, &st.qdd)
+            .map_err(|_| StepError::Singular { time: st.time })
     }
 
     /// Outputs at the current state.
     pub fn outputs(&self) -> Outputs {
-        let st = &self.state;
+        let st = self.state();
         let node6 = |v: &[f64], node: usize| -> [f64; 6] {
             let b = global_dof(node, 0);
             [v[b], v[b + 1], v[b + 2], v[b + 3], v[b + 4], v[b + 5]]
@@ -1022,12 +1153,38 @@ impl Simulation {
 
     /// Total energy ½q̇ᵀM0q̇ + ½qᵀ(K + k̄_n v vᵀ)q of the constant structure [J].
     pub fn structural_energy(&self) -> f64 {
-        let st = &self.state;
+        let st = self.state();
         let (q, qd) = (col(&st.q), col(&st.qd));
         let k = &self.model.stiffness + self.model.mean_mesh_stiffness();
         let e = (qd.transpose() * &self.m0_dense * &qd)[(0, 0)] + (q.transpose() * &k * &q)[(0, 0)];
         0.5 * e
     }
+}
+
+/// Solver indices of the attachment DOFs of a modal reduction: all six DOFs of both gear
+/// nodes (mesh force along v, eccentric forces), x, y, z, θx of unbalanced nodes, the
+/// drive's θx and the load coupling's θx. Attachments at the bearings' y, z were measured
+/// (paper case, m = 40): they change the bearing forces by < 3e-4 relative but add 8
+/// coordinates (+30 % per step), so they are left out — no load acts there.
+fn attachment_dofs(spec: &RotorSpec, iperm: &[usize]) -> Vec<usize> {
+    let mut dofs = Vec::new();
+    if let Some(g) = &spec.gear_pair {
+        for node in [g.gear1_node, g.gear2_node] {
+            dofs.extend((0..6).map(|a| global_dof(node, a)));
+        }
+    }
+    for u in &spec.unbalances {
+        dofs.extend([dof::X, dof::Y, dof::Z, dof::THETA_X].map(|a| global_dof(u.node, a)));
+    }
+    dofs.push(global_dof(spec.drive_node, dof::THETA_X));
+    if let Some(l) = &spec.load_coupling {
+        dofs.push(global_dof(l.node, dof::THETA_X));
+    }
+    let mut seen = std::collections::BTreeSet::new();
+    dofs.into_iter()
+        .filter(|d| seen.insert(*d))
+        .map(|d| iperm[d])
+        .collect()
 }
 
 /// The solver's DOF order and block sizes: per shaft, the lateral DOFs (y, z, θy, θz) node
@@ -1058,6 +1215,128 @@ struct DenseSystem {
     f: Vec<f64>,
 }
 
+/// Newmark increment Δq of a dense system: K̄ Δq = F − K q + M(a2 q̇ + a3 q̈) + C(a4 q̇ + a5 q̈)
+/// with K̄ = K + a0 M + a1 C (the paper's algorithm).
+fn newmark_dense(
+    sys: &DenseSystem,
+    nc: &NewmarkConstants,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+) -> Result<Vec<f64>, AnalysisError> {
+    let a = nc.a;
+    let (q, qd, qdd) = (col(q), col(qd), col(qdd));
+    let wm = &qd * faer::Scale(a[2]) + &qdd * faer::Scale(a[3]);
+    let wc = &qd * faer::Scale(a[4]) + &qdd * faer::Scale(a[5]);
+    let rhs = col(&sys.f) - &sys.k * &q + &sys.m * &wm + &sys.c * &wc;
+    let kbar = &sys.k + &sys.m * faer::Scale(a[0]) + &sys.c * faer::Scale(a[1]);
+    solve_dense(kbar, rhs)
+}
+
+/// A displacement beyond `limit` or a non-finite value is divergence.
+fn check_divergence(
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    limit: f64,
+    time: f64,
+    step: u64,
+) -> Result<(), StepError> {
+    if let Some((i, v)) = q
+        .iter()
+        .enumerate()
+        .find(|(_, v)| !v.is_finite() || v.abs() > limit)
+    {
+        return Err(StepError::Diverged {
+            time,
+            step,
+            reason: format!(
+                "DOF {i} (node {}, local {}) = {v:e} beyond the limit {limit} or not finite",
+                i / 6 + 1,
+                i % 6
+            ),
+        });
+    }
+    if qd.iter().chain(qdd).any(|v| !v.is_finite()) {
+        return Err(StepError::Diverged {
+            time,
+            step,
+            reason: "non-finite velocity or acceleration".into(),
+        });
+    }
+    Ok(())
+}
+
+/// What the time-varying terms of a step depend on besides the state.
+struct VaryingContext<'a> {
+    mesh: Option<&'a GearMesh>,
+    unbalances: &'a [Unbalance],
+    options: &'a SimulationOptions,
+    angle: f64,
+    next: &'a Inputs,
+    /// βΔt², γΔt.
+    bdt2: f64,
+    gdt: f64,
+}
+
+/// The time-varying terms at t_{n+1}, shared by the full and the reduced fast paths: fills
+/// S (r × r, column-major; basis [v, (e_y, e_z, e_θx) per dynamic unbalance]) and, from
+/// `ecc_state[g]` = (θ̃x, ṽθx, θx now) of unbalance g, its load on (x, y, z, θx):
+/// F_u − ΔC ṽ − ΔK (q̃ − twist). Returns the mesh load k_n d̃ + c_n ḋ̃ for
+/// `mesh_pred` = (vᵀq̃, vᵀṽ), to be applied as −v·load.
+fn varying_terms(
+    ctx: &VaryingContext<'_>,
+    mesh_pred: (f64, f64),
+    ecc_state: &[[f64; 3]],
+    r: usize,
+    s: &mut [f64],
+    ecc_loads: &mut [[f64; 4]],
+) -> f64 {
+    let (bdt2, gdt) = (ctx.bdt2, ctx.gdt);
+    s.iter_mut().for_each(|v| *v = 0.0);
+    let mut load = 0.0;
+    let mut col0 = 0;
+    if let Some(mesh) = ctx.mesh {
+        let kn = mesh.normal_stiffness(mesh.mesh_phase(ctx.angle));
+        s[0] = bdt2 * kn + gdt * mesh.damping;
+        load = kn * mesh_pred.0 + mesh.damping * mesh_pred.1;
+        col0 = 1;
+    }
+    let model = ctx.options.unbalance_model;
+    let dynamic = model == UnbalanceModel::Dynamic;
+    for (g, ((u, st), out)) in ctx
+        .unbalances
+        .iter()
+        .zip(ecc_state)
+        .zip(ecc_loads.iter_mut())
+        .enumerate()
+    {
+        let (th, thd, thdd) = Simulation::nominal(u, ctx.angle, ctx.next);
+        let twist = if dynamic { st[2] } else { 0.0 };
+        let lr = u
+            .linearized(twist)
+            .varying_low_rank(th, thd, thdd, ctx.options.paper_faithful);
+        if !dynamic {
+            *out = [0.0, lr.f[1], lr.f[2], 0.0];
+            continue;
+        }
+        // ΔC and ΔK live in the θx column only (their ThetaCross rows are zero).
+        let (qx, vx) = (st[0] - twist, st[1]);
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = lr.f[i] - lr.c.col[i] * vx - lr.k.col[i] * qx;
+        }
+        // S block on (y, z, θx): βΔt²·(a0 ΔM + a1 ΔC + ΔK) = ΔM + γΔt ΔC + βΔt² ΔK.
+        let e = lr.effective(1.0 / bdt2, gdt / bdt2).to_matrix();
+        let c0 = col0 + 3 * g;
+        for j in 0..3 {
+            for i in 0..3 {
+                s[(c0 + j) * r + c0 + i] = bdt2 * e[(1 + i, 1 + j)];
+            }
+        }
+    }
+    load
+}
+
 fn col(v: &[f64]) -> Mat<f64> {
     Mat::from_fn(v.len(), 1, |i, _| v[i])
 }
@@ -1074,6 +1353,33 @@ fn solve_dense(a: Mat<f64>, b: Mat<f64>) -> Result<Vec<f64>, AnalysisError> {
             "singular system in a dense solve".into(),
         ))
     }
+}
+
+/// x = (I + S BᵀZ)⁻¹ S (Bᵀy) of the Woodbury update, from S, BᵀZ (r × r column-major)
+/// and Bᵀy; `false` if the capacitance matrix is singular. S is block diagonal as
+/// [`varying_terms`] fills it: [0, col0) for the mesh, then 3 × 3 blocks.
+fn woodbury_coefficients(
+    s: &[f64],
+    btz: &[f64],
+    bty: &[f64],
+    (cap, x): (&mut [f64], &mut [f64]),
+    r: usize,
+    col0: usize,
+) -> bool {
+    for i in 0..r {
+        let (b0, b1) = if i < col0 {
+            (0, col0)
+        } else {
+            let b = col0 + (i - col0) / 3 * 3;
+            (b, b + 3)
+        };
+        x[i] = (b0..b1).map(|k| s[k * r + i] * bty[k]).sum();
+        for j in 0..r {
+            let sbz: f64 = (b0..b1).map(|k| s[k * r + i] * btz[j * r + k]).sum();
+            cap[j * r + i] = sbz + if i == j { 1.0 } else { 0.0 };
+        }
+    }
+    small_solve(cap, x, r)
 }
 
 /// Solve the small r×r system A x = b in place (column-major, partial pivoting).

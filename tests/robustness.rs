@@ -338,6 +338,16 @@ fn every_integer_parameter_refuses_invalid_codes_naming_itself() {
                 (2, Some(true)),
                 (i32::MAX, Some(true)),
             ],
+            "solver.reduction" => vec![
+                (-1, Some(true)),
+                (0, Some(false)),
+                (1, Some(false)),
+                (40, Some(false)),
+                (1000, Some(false)), // more modes than DOF: the basis spans everything
+                (1001, Some(true)),
+                (i32::MAX, Some(true)),
+                (i32::MIN, Some(true)),
+            ],
             other => panic!("no physical rule for Integer parameter {other}"),
         };
         for (x, refuse) in cases {

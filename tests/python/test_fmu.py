@@ -290,3 +290,48 @@ def test_illegal_call_is_an_error(unpacked):
     with pytest.raises(Exception):
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-4)
     s.freeInstance()
+
+
+def test_modal_reduction_follows_the_full_model_and_round_trips(unpacked):
+    """solver.reduction = 40 against the full model over 0.03 s of the paper case, its
+    state through serialize/deserialize, and 128 elements per shaft (allowed only
+    with a reduction)."""
+    _, md = unpacked
+    v = vrs(md)
+    names = ["gear1.y", "gear1.z", "mesh.force", "stress.von_mises_max"]
+    refs = [v[n] for n in names]
+    full = slave(unpacked, "full")
+    red = slave(unpacked, "red", integers={"solver.reduction": 40})
+    a, b = [], []
+    for k in range(300):
+        for s, rows in ((full, a), (red, b)):
+            s.doStep(currentCommunicationPoint=k * 1e-4, communicationStepSize=1e-4)
+            rows.append(s.getReal(refs))
+    a, b = np.array(a), np.array(b)
+    dev = np.max(np.abs(a - b), axis=0) / np.max(np.abs(a), axis=0)
+    assert np.all(dev < 1e-2), dict(zip(names, dev))
+
+    state = red.getFMUstate()
+    blob = red.serializeFMUstate(state)
+    reference, t = run(red, md, 0.03, STEPS)
+    fresh = slave(unpacked, "fresh", integers={"solver.reduction": 40})
+    st = fresh.deSerializeFMUstate(blob)
+    fresh.setFMUstate(st)
+    again, _ = run(fresh, md, 0.03, STEPS)
+    assert again == reference  # bit-identical floats
+    fresh.freeFMUstate(st)
+    red.freeFMUstate(state)
+
+    big = slave(unpacked, "big", integers={"solver.reduction": 40, "shaft.elements": 128})
+    for k in range(20):
+        big.doStep(currentCommunicationPoint=k * 1e-4, communicationStepSize=1e-4)
+    y = big.getReal(refs)
+    assert all(math.isfinite(x) for x in y)
+    assert abs(y[0] - a[19, 0]) < 1e-2 * np.max(np.abs(a[:, 0]))  # converged discretization
+    refused = slave(unpacked, "refused", integers={"shaft.elements": 128}, initialize=False)
+    with pytest.raises(Exception):
+        refused.exitInitializationMode()
+    for s in (full, red, fresh, big):
+        s.terminate()
+        s.freeInstance()
+    refused.freeInstance()

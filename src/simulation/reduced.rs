@@ -1,0 +1,613 @@
+//! The reduced-coordinate solver of [`Simulation`]: the full fast path's step
+//! (acceleration-form Newmark, Woodbury update of the time-varying mesh and eccentric
+//! terms) on q = T η, T from [`crate::modal_reduction`] (TᵀM0T = I).
+//!
+//! The constant reduced matrices K̃ = TᵀK0T, C̃ = Tᵀ(C0 + ΩG)T are dense r × r. Per
+//! (Δt, Ω), P = (I + γΔt C̃ + βΔt² K̃)⁻¹ is formed once with A = P K̃, B = P C̃ and P times
+//! the reduced load vectors Tᵀe (drive, mesh v, eccentric DOFs). A step is then
+//!   η̈ = P g − A η̃ − B ṽ,  corrected by Woodbury for S(t) on the reduced basis Tᵀ[v, e…],
+//! two r × r products and O(r) for the rest, independent of n. The time-varying terms are
+//! those of the full model projected exactly: the mesh's k_n(t)·(Tᵀv)(Tᵀv)ᵀ and the
+//! eccentric blocks on the rows of T at the unbalanced DOFs.
+
+use faer::Mat;
+use nalgebra::DMatrix;
+
+use super::{
+    DenseSystem, Inputs, SimState, Simulation, SolverKind, StepError, VaryingContext,
+    newmark_dense, varying_terms, woodbury_coefficients,
+};
+use crate::banded::BlockBand;
+use crate::eccentric_mass::UnbalanceModel;
+use crate::error::AnalysisError;
+use crate::modal::complex_modes;
+use crate::modal_reduction::ReductionBasis;
+use crate::newmark::NewmarkConstants;
+
+/// The reduced model and its per-(Δt, Ω) factorizations.
+#[derive(Debug, Clone)]
+pub(super) struct Reduced {
+    basis: ReductionBasis,
+    r: usize,
+    /// TᵀK0T (no mesh), Tᵀ C0 T, TᵀGT: r × r column-major.
+    k: Vec<f64>,
+    c0: Vec<f64>,
+    g: Vec<f64>,
+    /// Reduced load vectors Tᵀe, r each: the drive's θx, the mesh's v (if any), then x, y,
+    /// z, θx of each unbalance.
+    loads: Vec<f64>,
+    n_loads: usize,
+    mesh_col: Option<usize>,
+    ecc_col: usize,
+    /// Columns of `loads` forming the Woodbury basis (mesh, then y, z, θx per dynamic
+    /// unbalance), in the order of [`varying_terms`]' S.
+    wb: Vec<usize>,
+    /// Largest 2-norm of a row of T: |q_i| ≤ tmax ‖η‖.
+    tmax: f64,
+    caches: Vec<Cache>,
+    factorizations: u64,
+    work: Work,
+}
+
+#[derive(Debug, Clone)]
+struct Cache {
+    dt: f64,
+    omega: f64,
+    /// [A | B | P·loads], r × (2r + n_loads) column-major.
+    abz: Vec<f64>,
+    /// P times the Woodbury basis (Z), r × rank.
+    zw: Vec<f64>,
+    /// BᵀZ of the Woodbury basis, column-major.
+    btz: Vec<f64>,
+}
+
+#[derive(Debug, Clone)]
+struct Work {
+    qt: Vec<f64>,
+    vt: Vec<f64>,
+    y: Vec<f64>,
+    dq: Vec<f64>,
+    /// The next (η, η̇, η̈).
+    next: Vec<f64>,
+    /// Coefficients [η̃, ṽ, −g] of [A | B | P·loads] (g: scalar load on each load vector).
+    coef: Vec<f64>,
+    s: Vec<f64>,
+    cap: Vec<f64>,
+    bty: Vec<f64>,
+    x: Vec<f64>,
+    ecc_state: Vec<[f64; 3]>,
+    ecc_loads: Vec<[f64; 4]>,
+}
+
+/// TᵀAT (r × r column-major) of a band matrix in solver order.
+pub(super) fn project(a: &BlockBand, basis: &ReductionBasis) -> Vec<f64> {
+    let (n, r) = (basis.n, basis.r);
+    let mut out = vec![0.0; r * r];
+    let mut y = vec![0.0; n];
+    for j in 0..r {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        a.mul_add(1.0, basis.column(j), &mut y);
+        for i in 0..r {
+            out[j * r + i] = dot(basis.column(i), &y);
+        }
+    }
+    out
+}
+
+/// Natural frequencies [Hz] of the reduced system: at rest (its Ritz values, rigid modes
+/// dropped) and at driver speed `speed` [rad/s] with the gyroscopic terms.
+pub(super) fn frequencies(
+    basis: &ReductionBasis,
+    g: &[f64],
+    speed: f64,
+) -> Result<(Vec<f64>, Vec<f64>), AnalysisError> {
+    let r = basis.r;
+    let max = basis.omega2.iter().fold(0.0_f64, |a, &b| a.max(b.abs()));
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let rest = basis
+        .omega2
+        .iter()
+        .filter(|&&w2| w2 > 1e-12 * max)
+        .map(|w2| w2.sqrt() / two_pi)
+        .collect();
+    let m = Mat::<f64>::identity(r, r);
+    let k = Mat::from_fn(r, r, |i, j| if i == j { basis.omega2[i] } else { 0.0 });
+    let d = Mat::from_fn(r, r, |i, j| speed * g[j * r + i]);
+    let at_speed = complex_modes(m.as_ref(), k.as_ref(), d.as_ref(), |_| 1.0)?
+        .iter()
+        .map(|m| m.frequency_hz)
+        .collect();
+    Ok((rest, at_speed))
+}
+
+impl Reduced {
+    /// The reduced model from its basis, TᵀGT and the constant bands (solver order);
+    /// `drive`, the mesh's and the unbalances' DOFs are solver indices.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn new(
+        basis: ReductionBasis,
+        g: Vec<f64>,
+        k0: &BlockBand,
+        c0: &BlockBand,
+        drive: usize,
+        mesh: Option<(&[usize], &[f64])>,
+        ecc_idx: &[[usize; 4]],
+        dynamic: bool,
+    ) -> Self {
+        let r = basis.r;
+        let k = project(k0, &basis);
+        let c0 = project(c0, &basis);
+        let mut loads = basis.row(drive);
+        let mut mesh_col = None;
+        if let Some((idx, v)) = mesh {
+            let mut b = vec![0.0; r];
+            for (&i, &vi) in idx.iter().zip(v) {
+                for (bj, tj) in b.iter_mut().zip(basis.row(i)) {
+                    *bj += vi * tj;
+                }
+            }
+            mesh_col = Some(1);
+            loads.extend(b);
+        }
+        let ecc_col = loads.len() / r;
+        for idx in ecc_idx {
+            for &i in idx {
+                loads.extend(basis.row(i));
+            }
+        }
+        let n_loads = loads.len() / r;
+        let mut wb: Vec<usize> = mesh_col.into_iter().collect();
+        if dynamic {
+            for u in 0..ecc_idx.len() {
+                wb.extend([1, 2, 3].map(|a| ecc_col + 4 * u + a));
+            }
+        }
+        let tmax = (0..basis.n)
+            .map(|i| {
+                (0..r)
+                    .map(|j| basis.t[j * basis.n + i].powi(2))
+                    .sum::<f64>()
+            })
+            .fold(0.0, f64::max)
+            .sqrt();
+        let rank = wb.len();
+        let nu = ecc_idx.len();
+        Reduced {
+            work: Work {
+                qt: vec![0.0; r],
+                vt: vec![0.0; r],
+                y: vec![0.0; r],
+                dq: vec![0.0; r],
+                next: vec![0.0; 3 * r],
+                coef: vec![0.0; 2 * r + n_loads],
+                s: vec![0.0; rank * rank],
+                cap: vec![0.0; rank * rank],
+                bty: vec![0.0; rank],
+                x: vec![0.0; rank],
+                ecc_state: vec![[0.0; 3]; nu],
+                ecc_loads: vec![[0.0; 4]; nu],
+            },
+            basis,
+            r,
+            k,
+            c0,
+            g,
+            loads,
+            n_loads,
+            mesh_col,
+            ecc_col,
+            wb,
+            tmax,
+            caches: Vec::new(),
+            factorizations: 0,
+        }
+    }
+
+    /// Number of reduced coordinates r.
+    pub(super) fn size(&self) -> usize {
+        self.r
+    }
+
+    pub(super) fn basis(&self) -> &ReductionBasis {
+        &self.basis
+    }
+
+    pub(super) fn factorizations(&self) -> u64 {
+        self.factorizations
+    }
+
+    fn load(&self, l: usize) -> &[f64] {
+        &self.loads[l * self.r..(l + 1) * self.r]
+    }
+
+    /// Static coordinates under the drive torque with the mean mesh (TᵀK_refT diagonal).
+    pub(super) fn static_coordinates(&self, torque: f64) -> Result<Vec<f64>, AnalysisError> {
+        let eta: Vec<f64> = self
+            .load(0)
+            .iter()
+            .zip(&self.basis.omega2)
+            .map(|(f, w2)| torque * f / w2)
+            .collect();
+        if eta.iter().all(|v| v.is_finite()) {
+            Ok(eta)
+        } else {
+            Err(AnalysisError::EigenSolver(
+                "singular reduced stiffness in the static solution".into(),
+            ))
+        }
+    }
+
+    /// The physical state q = T η (and rates) of a reduced state; `perm` maps solver
+    /// indices to model DOFs.
+    pub(super) fn physical(&self, st: &SimState, perm: &[usize]) -> SimState {
+        let (n, r) = (self.basis.n, self.r);
+        let expand = |eta: &[f64]| {
+            let mut x = vec![0.0; n];
+            for (j, &e) in eta.iter().enumerate() {
+                axpy(&mut x, self.basis.column(j), e);
+            }
+            let mut q = vec![0.0; n];
+            for (k, &m) in perm.iter().enumerate() {
+                q[m] = x[k];
+            }
+            q
+        };
+        SimState {
+            q: expand(&st.modal[..r]),
+            qd: expand(&st.modal[r..2 * r]),
+            qdd: expand(&st.modal[2 * r..]),
+            modal: st.modal.clone(),
+            ..*st
+        }
+    }
+
+    /// η = TᵀM0 q of a physical state (and rates), 3r entries.
+    pub(super) fn project(&self, st: &SimState, m0: &BlockBand, iperm: &[usize]) -> Vec<f64> {
+        let n = self.basis.n;
+        let mut out = Vec::with_capacity(3 * self.r);
+        for v in [&st.q, &st.qd, &st.qdd] {
+            let mut x = vec![0.0; n];
+            for (m, &val) in v.iter().enumerate() {
+                x[iperm[m]] = val;
+            }
+            let mut y = vec![0.0; n];
+            m0.mul_add(1.0, &x, &mut y);
+            out.extend((0..self.r).map(|j| dot(self.basis.column(j), &y)));
+        }
+        out
+    }
+
+    /// The reduced M, C, K and F at a driver angle and inputs, with the eccentric elements
+    /// linearized about the twist of the reduced displacement `eta` (reference path and
+    /// initial acceleration).
+    pub(super) fn system(
+        &self,
+        sim: &Simulation,
+        angle: f64,
+        inputs: &Inputs,
+        eta: &[f64],
+    ) -> DenseSystem {
+        let r = self.r;
+        let at = |a: &[f64]| Mat::from_fn(r, r, |i, j| a[j * r + i]);
+        let mut m = Mat::<f64>::identity(r, r);
+        let mut c = at(&self.c0) + at(&self.g) * faer::Scale(inputs.speed);
+        let mut k = at(&self.k);
+        let mut f: Vec<f64> = self.load(0).iter().map(|x| x * inputs.torque).collect();
+        if let (Some(mesh), Some(l)) = (&sim.model.mesh, self.mesh_col) {
+            let b = self.load(l);
+            let kn = mesh.normal_stiffness(mesh.mesh_phase(angle));
+            for j in 0..r {
+                for i in 0..r {
+                    k[(i, j)] += kn * b[i] * b[j];
+                    c[(i, j)] += mesh.damping * b[i] * b[j];
+                }
+            }
+        }
+        let model = sim.options.unbalance_model;
+        for (u_i, u) in sim.unbalances.iter().enumerate() {
+            let rows: Vec<&[f64]> = (0..4)
+                .map(|a| self.load(self.ecc_col + 4 * u_i + a))
+                .collect();
+            let twist = if model == UnbalanceModel::Dynamic {
+                dot(rows[3], eta)
+            } else {
+                0.0
+            };
+            let (th, thd, thdd) = Simulation::nominal(u, angle, inputs);
+            let t = u
+                .linearized(twist)
+                .terms(model, th, thd, thdd, sim.options.paper_faithful);
+            // TᵀM0T = I already holds the constant eccentric mass of the dynamic element.
+            let mut dm = t.m;
+            if model == UnbalanceModel::Dynamic {
+                dm -= u.mass.constant_mass();
+            }
+            for a in 0..4 {
+                for (fi, ri) in f.iter_mut().zip(rows[a]) {
+                    *fi += ri * (t.f[a] + t.k[(a, 3)] * twist);
+                }
+                for b in 0..4 {
+                    let (em, ec, ek) = (dm[(a, b)], t.c[(a, b)], t.k[(a, b)]);
+                    if em == 0.0 && ec == 0.0 && ek == 0.0 {
+                        continue;
+                    }
+                    for j in 0..r {
+                        for i in 0..r {
+                            let p = rows[a][i] * rows[b][j];
+                            m[(i, j)] += em * p;
+                            c[(i, j)] += ec * p;
+                            k[(i, j)] += ek * p;
+                        }
+                    }
+                }
+            }
+        }
+        DenseSystem { m, c, k, f }
+    }
+
+    /// Index of the factorization for (Δt, Ω), computing it if needed (keeps two).
+    fn cache_index(
+        &mut self,
+        nc: &NewmarkConstants,
+        omega: f64,
+        (gamma, beta): (f64, f64),
+        time: f64,
+    ) -> Result<usize, StepError> {
+        if let Some(i) = self
+            .caches
+            .iter()
+            .position(|c| c.dt == nc.dt && c.omega == omega)
+        {
+            return Ok(i);
+        }
+        let r = self.r;
+        let dt = nc.dt;
+        let ceff = DMatrix::from_fn(r, r, |i, j| self.c0[j * r + i] + omega * self.g[j * r + i]);
+        let kr = DMatrix::from_fn(r, r, |i, j| self.k[j * r + i]);
+        let mstar = DMatrix::identity(r, r) + &ceff * (gamma * dt) + &kr * (beta * dt * dt);
+        let p = mstar
+            .lu()
+            .try_inverse()
+            .filter(|p| p.iter().all(|v| v.is_finite()))
+            .ok_or(StepError::Singular { time })?;
+        let a = &p * kr;
+        let b = &p * ceff;
+        let loads = DMatrix::from_column_slice(r, self.n_loads, &self.loads);
+        let zl = &p * loads;
+        let mut abz = Vec::with_capacity(r * (2 * r + self.n_loads));
+        abz.extend(a.iter());
+        abz.extend(b.iter());
+        abz.extend(zl.iter());
+        let rank = self.wb.len();
+        let mut zw = Vec::with_capacity(r * rank);
+        let mut btz = vec![0.0; rank * rank];
+        for (j, &cj) in self.wb.iter().enumerate() {
+            zw.extend(zl.column(cj).iter());
+            for (k, &ck) in self.wb.iter().enumerate() {
+                btz[j * rank + k] = self
+                    .load(ck)
+                    .iter()
+                    .zip(zl.column(cj).iter())
+                    .map(|(x, y)| x * y)
+                    .sum();
+            }
+        }
+        self.factorizations += 1;
+        if self.caches.len() == 2 {
+            self.caches.remove(0);
+        }
+        self.caches.push(Cache {
+            dt,
+            omega,
+            abz,
+            zw,
+            btz,
+        });
+        Ok(self.caches.len() - 1)
+    }
+
+    /// One step from `sim`'s state into the work's next (η, η̇, η̈) (taken by
+    /// [`Reduced::swap_state`]); on error nothing changes.
+    pub(super) fn advance(
+        &mut self,
+        sim: &Simulation,
+        nc: &NewmarkConstants,
+        angle: f64,
+        next: &Inputs,
+        time: f64,
+        step_no: u64,
+    ) -> Result<(), StepError> {
+        let r = self.r;
+        let modal = &sim.state.modal;
+        match sim.options.solver {
+            SolverKind::Fast => self.fast_increment(sim, nc, angle, next)?,
+            SolverKind::DenseReference => {
+                let sys = self.system(sim, angle, next, &modal[..r]);
+                let dq = newmark_dense(&sys, nc, &modal[..r], &modal[r..2 * r], &modal[2 * r..])
+                    .map_err(|_| StepError::Singular {
+                        time: sim.state.time,
+                    })?;
+                self.work.dq.copy_from_slice(&dq);
+            }
+        }
+        let w = &mut self.work;
+        w.next.copy_from_slice(modal);
+        let (q, rest) = w.next.split_at_mut(r);
+        let (qd, qdd) = rest.split_at_mut(r);
+        nc.update(q, qd, qdd, &w.dq);
+        if w.next.iter().any(|v| !v.is_finite()) {
+            return Err(StepError::Diverged {
+                time,
+                step: step_no,
+                reason: "non-finite modal coordinate".into(),
+            });
+        }
+        // |q_i| ≤ tmax ‖η‖: form q = T η only when the bound reaches the limit.
+        let limit = sim.options.divergence_limit;
+        let norm = w.next[..r].iter().map(|v| v * v).sum::<f64>().sqrt();
+        if norm * self.tmax > limit {
+            let n = self.basis.n;
+            let mut x = vec![0.0; n];
+            for (j, &e) in w.next[..r].iter().enumerate() {
+                axpy(&mut x, self.basis.column(j), e);
+            }
+            if let Some((k, v)) = x.iter().enumerate().find(|(_, v)| v.abs() > limit) {
+                let i = sim.perm[k];
+                return Err(StepError::Diverged {
+                    time,
+                    step: step_no,
+                    reason: format!(
+                        "DOF {i} (node {}, local {}) = {v:e} beyond the limit {limit}",
+                        i / 6 + 1,
+                        i % 6
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Swap the computed next state in.
+    pub(super) fn swap_state(&mut self, modal: &mut Vec<f64>) {
+        std::mem::swap(modal, &mut self.work.next);
+    }
+
+    /// The reduced fast step's increment Δη into `work.dq`.
+    fn fast_increment(
+        &mut self,
+        sim: &Simulation,
+        nc: &NewmarkConstants,
+        angle: f64,
+        next: &Inputs,
+    ) -> Result<(), StepError> {
+        let (gamma, beta) = (sim.options.newmark.gamma, sim.options.newmark.beta);
+        let ci = self.cache_index(nc, next.speed, (gamma, beta), sim.state.time)?;
+        let r = self.r;
+        let dt = nc.dt;
+        let (c_q, c_v) = (dt * dt * (0.5 - beta), dt * (1.0 - gamma));
+        let (bdt2, gdt) = (beta * dt * dt, gamma * dt);
+        let modal = &sim.state.modal;
+        let (eta, etad, etadd) = (&modal[..r], &modal[r..2 * r], &modal[2 * r..]);
+        let w = &mut self.work;
+        for i in 0..r {
+            w.qt[i] = eta[i] + dt * etad[i] + c_q * etadd[i];
+            w.vt[i] = etad[i] + c_v * etadd[i];
+        }
+        let loads = &self.loads;
+        let load = |l: usize| &loads[l * r..(l + 1) * r];
+        let mesh_pred = self
+            .mesh_col
+            .map_or((0.0, 0.0), |l| (dot(load(l), &w.qt), dot(load(l), &w.vt)));
+        for (u, e) in w.ecc_state.iter_mut().enumerate() {
+            let row = load(self.ecc_col + 4 * u + 3);
+            *e = [dot(row, &w.qt), dot(row, &w.vt), dot(row, eta)];
+        }
+        let ctx = VaryingContext {
+            mesh: sim.model.mesh.as_ref(),
+            unbalances: &sim.unbalances,
+            options: &sim.options,
+            angle,
+            next,
+            bdt2,
+            gdt,
+        };
+        let rank = self.wb.len();
+        let mesh_load = varying_terms(
+            &ctx,
+            mesh_pred,
+            &w.ecc_state,
+            rank,
+            &mut w.s,
+            &mut w.ecc_loads,
+        );
+        // y0 = P g − A η̃ − B ṽ = −[A | B | P·loads]·[η̃, ṽ, −g].
+        let (cq, cg) = w.coef.split_at_mut(2 * r);
+        cq[..r].copy_from_slice(&w.qt);
+        cq[r..].copy_from_slice(&w.vt);
+        cg.iter_mut().for_each(|v| *v = 0.0);
+        cg[0] = -next.torque;
+        if let Some(l) = self.mesh_col {
+            cg[l] = mesh_load;
+        }
+        for (u, l) in w.ecc_loads.iter().enumerate() {
+            for (c, v) in cg[self.ecc_col + 4 * u..self.ecc_col + 4 * u + 4]
+                .iter_mut()
+                .zip(l)
+            {
+                *c = -v;
+            }
+        }
+        let cache = &self.caches[ci];
+        w.y.iter_mut().for_each(|v| *v = 0.0);
+        let arch = pulp::Arch::new();
+        arch.dispatch(SubMatVec {
+            y: &mut w.y,
+            m: &cache.abz,
+            c: &w.coef,
+        });
+        // Woodbury: η̈ = y0 − Z (I + S BᵀZ)⁻¹ S Bᵀ y0.
+        if rank > 0 {
+            for (k, &ck) in self.wb.iter().enumerate() {
+                w.bty[k] = dot(load(ck), &w.y);
+            }
+            let col0 = usize::from(self.mesh_col.is_some());
+            let pair = (&mut w.cap[..], &mut w.x[..]);
+            if !woodbury_coefficients(&w.s, &cache.btz, &w.bty, pair, rank, col0) {
+                return Err(StepError::Singular {
+                    time: sim.state.time,
+                });
+            }
+            arch.dispatch(SubMatVec {
+                y: &mut w.y,
+                m: &cache.zw,
+                c: &w.x,
+            });
+        }
+        for i in 0..r {
+            w.dq[i] = dt * etad[i] + c_q * etadd[i] + bdt2 * w.y[i];
+        }
+        Ok(())
+    }
+}
+
+/// y −= M c for column-major M (y.len() rows): the reduced step's O(r²) work, with fused
+/// multiply–adds on the widest vectors the CPU offers (pulp dispatches at run time).
+struct SubMatVec<'a> {
+    y: &'a mut [f64],
+    m: &'a [f64],
+    c: &'a [f64],
+}
+
+impl pulp::WithSimd for SubMatVec<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, simd: S) {
+        let r = self.y.len();
+        let (yh, yt) = S::as_mut_simd_f64s(self.y);
+        for (col, &cj) in self.m.chunks_exact(r).zip(self.c) {
+            if cj == 0.0 {
+                continue;
+            }
+            let (mh, mt) = S::as_simd_f64s(col);
+            let cs = simd.splat_f64s(-cj);
+            for (y, m) in yh.iter_mut().zip(mh) {
+                *y = simd.mul_add_f64s(*m, cs, *y);
+            }
+            for (y, m) in yt.iter_mut().zip(mt) {
+                *y -= m * cj;
+            }
+        }
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// a += c·b.
+fn axpy(a: &mut [f64], b: &[f64], c: f64) {
+    for (x, y) in a.iter_mut().zip(b) {
+        *x += c * y;
+    }
+}

@@ -1,0 +1,313 @@
+//! Modal reduction (`solver.reduction`): the basis against the full eigen-solution, the
+//! reduced step against the full model (exact when the basis spans everything), against
+//! its own dense reference (the Woodbury update is exact in reduced coordinates), the
+//! accuracy as a function of the number of modes m on the paper case, state round trips
+//! and divergence.
+
+use faer::Mat;
+use helical_gear_rotor::banded::BlockBand;
+use helical_gear_rotor::modal::undamped_modes;
+use helical_gear_rotor::modal_reduction::{Structure, reduction_basis};
+use helical_gear_rotor::rotor_model::RotorModel;
+use helical_gear_rotor::shaft_stress::{StressOptions, stress_maxima};
+use helical_gear_rotor::simulation::{
+    InitialCondition, Inputs, SimState, Simulation, SimulationOptions, SolverKind, StepError,
+};
+use helical_gear_rotor::spec::{RotorSpec, StageParams};
+
+const RPM: f64 = std::f64::consts::PI / 30.0;
+
+fn sim(spec: &RotorSpec, reduction: usize, solver: SolverKind) -> Simulation {
+    let options = SimulationOptions {
+        reduction,
+        solver,
+        ..SimulationOptions::default()
+    };
+    Simulation::new(spec, options, 126.0, 10_000.0 * RPM).unwrap()
+}
+
+fn max_abs(v: impl IntoIterator<Item = f64>) -> f64 {
+    v.into_iter().fold(0.0, |a, b| a.max(b.abs()))
+}
+
+#[test]
+fn basis_spans_the_lowest_modes_and_the_static_responses() {
+    let model = RotorModel::new(&RotorSpec::paper()).unwrap();
+    let n = model.dof_count();
+    let mesh = model.mesh.as_ref().unwrap();
+    // One band per shaft in node-major order (an order independent of the solver's).
+    let half = n / 2;
+    let id: Vec<usize> = (0..n).collect();
+    let layout = BlockBand::layout(
+        &[model.mass.as_ref(), model.stiffness.as_ref()],
+        &id,
+        &[half, half],
+    )
+    .unwrap();
+    let m0 = BlockBand::from_dense(model.mass.as_ref(), &id, &layout);
+    let k0 = BlockBand::from_dense(model.stiffness.as_ref(), &id, &layout);
+    let v: Vec<f64> = mesh.v.iter().copied().collect();
+    let kbar = mesh.mean_normal_stiffness();
+    let structure = Structure {
+        n,
+        m0: &m0,
+        k0: &k0,
+        mesh: Some((&mesh.dofs[..], &v[..], kbar)),
+    };
+    let attach = [mesh.dofs[0], mesh.dofs[3], mesh.dofs[9]];
+    let basis = reduction_basis(&structure, 20, &attach).unwrap();
+    assert_eq!((basis.modes, basis.attachments, basis.r), (20, 3, 23));
+    assert!(basis.residual < 1e-8, "{}", basis.residual);
+    let t = Mat::from_fn(n, basis.r, |i, j| basis.column(j)[i]);
+    let k_ref = &model.stiffness + model.mean_mesh_stiffness();
+    let mtm = t.transpose() * &model.mass * &t;
+    let ktk = t.transpose() * &k_ref * &t;
+    let scale = max_abs(basis.omega2.iter().copied());
+    for i in 0..basis.r {
+        for j in 0..basis.r {
+            let id = if i == j { 1.0 } else { 0.0 };
+            assert!(
+                (mtm[(i, j)] - id).abs() < 1e-10,
+                "TᵀMT ({i}, {j}) = {}",
+                mtm[(i, j)]
+            );
+            let d = if i == j { basis.omega2[i] } else { 0.0 };
+            assert!((ktk[(i, j)] - d).abs() < 1e-9 * scale, "TᵀKT ({i}, {j})");
+        }
+    }
+    // The lowest 20 Ritz values are the full model's eigenvalues (dense solver).
+    let full = undamped_modes(model.mass.as_ref(), k_ref.as_ref()).unwrap();
+    for j in 0..20 {
+        let rel = (basis.omega2[j] - full.omega2[j]).abs() / full.omega2[j];
+        assert!(
+            rel < 1e-9,
+            "mode {j}: {} vs {}",
+            basis.omega2[j],
+            full.omega2[j]
+        );
+    }
+    // K_ref⁻¹ e_j of every attachment lies in span(T): its M-projection reproduces it.
+    for &a in &attach {
+        let mut e = Mat::<f64>::zeros(n, 1);
+        e[(a, 0)] = 1.0;
+        let x = k_ref.partial_piv_lu().solve(&e);
+        let proj = &t * (t.transpose() * &model.mass * &x);
+        let err = max_abs((0..n).map(|i| proj[(i, 0)] - x[(i, 0)]));
+        assert!(
+            err < 1e-8 * max_abs((0..n).map(|i| x[(i, 0)])),
+            "attachment {a}: {err}"
+        );
+    }
+}
+
+use faer::linalg::solvers::Solve;
+
+#[test]
+fn a_basis_spanning_everything_reproduces_the_full_model() {
+    let spec = RotorSpec::paper();
+    let n = RotorModel::new(&spec).unwrap().dof_count();
+    let mut full = sim(&spec, 0, SolverKind::Fast);
+    let mut red = sim(&spec, n, SolverKind::Fast);
+    assert_eq!(red.reduction().unwrap().r, n);
+    let dt = full.dt();
+    let scale = max_abs(full.state().q.iter().copied());
+    for k in 1..=300 {
+        full.advance_to(k as f64 * dt).unwrap();
+        red.advance_to(k as f64 * dt).unwrap();
+    }
+    let (a, b) = (full.state(), red.state());
+    let dq = max_abs(a.q.iter().zip(&b.q).map(|(x, y)| x - y));
+    assert!(dq < 1e-9 * scale, "|Δq| = {dq:e} (scale {scale:e})");
+    let (fa, fb) = (full.outputs(), red.outputs());
+    assert!((fa.mesh_force - fb.mesh_force).abs() < 1e-6 * fa.mesh_force.abs());
+    for (x, y) in full.natural_frequencies()[..10]
+        .iter()
+        .zip(red.natural_frequencies())
+    {
+        assert!((x - y).abs() < 1e-8 * x, "{x} vs {y} Hz");
+    }
+}
+
+#[test]
+fn reduced_fast_step_equals_its_dense_reference() {
+    // Torque ripple and a speed ramp: every time-varying term and a refactorization
+    // per step; the Woodbury update must equal the re-formed reduced system.
+    let spec = RotorSpec::paper();
+    let mut fast = sim(&spec, 20, SolverKind::Fast);
+    let mut dense = sim(&spec, 20, SolverKind::DenseReference);
+    let dt = fast.dt();
+    for k in 0..400 {
+        let t = k as f64 * dt;
+        let w = 2.0 * std::f64::consts::PI * 32.0;
+        let inputs = Inputs {
+            torque: 126.0 * (1.0 + 0.1 * (w * t).sin()),
+            speed: (10_000.0 - 2.0e4 * t) * RPM,
+            torque_rate: 12.6 * w * (w * t).cos(),
+            speed_rate: -2.0e4 * RPM,
+        };
+        fast.set_inputs(inputs).unwrap();
+        dense.set_inputs(inputs).unwrap();
+        fast.advance_to(t + dt).unwrap();
+        dense.advance_to(t + dt).unwrap();
+    }
+    let (a, b) = (&fast.state().modal, &dense.state().modal);
+    let r = a.len() / 3;
+    for (part, name) in [(0..r, "η"), (r..2 * r, "η̇")] {
+        let scale = max_abs(b[part.clone()].iter().copied());
+        let err = max_abs(part.map(|i| a[i] - b[i]));
+        assert!(err < 1e-9 * scale, "{name}: {err:e} of {scale:e}");
+    }
+    assert!(
+        fast.factorizations() >= 400,
+        "the speed ramp refactorizes every step"
+    );
+}
+
+#[test]
+fn static_start_is_the_full_static_solution() {
+    let spec = RotorSpec::paper();
+    let full = sim(&spec, 0, SolverKind::Fast);
+    let red = sim(&spec, 10, SolverKind::Fast);
+    let (a, b) = (&full.state().q, &red.state().q);
+    let scale = max_abs(a.iter().copied());
+    let err = max_abs(a.iter().zip(b).map(|(x, y)| x - y));
+    assert!(err < 1e-9 * scale, "{err:e} of {scale:e}");
+}
+
+/// Largest deviation from the full model over 0.2 s of the paper case (sampled every
+/// 1e-3 s after 0.05 s), relative to the full model's range: gear-1 (y, z), mesh force,
+/// von Mises and unified-strength maxima.
+fn deviation(spec: &RotorSpec, m: usize) -> [f64; 4] {
+    let mut full = sim(spec, 0, SolverKind::Fast);
+    let mut red = sim(spec, m, SolverKind::Fast);
+    let opts = StressOptions::default();
+    let mut dev = [0.0f64; 4];
+    let mut scale = [0.0f64; 4];
+    for k in 1..=200 {
+        let t = k as f64 * 1e-3;
+        full.advance_to(t).unwrap();
+        red.advance_to(t).unwrap();
+        if t < 0.05 {
+            continue;
+        }
+        let (a, b) = (full.outputs(), red.outputs());
+        let sa = stress_maxima(full.model(), &full.state().q, &opts).unwrap();
+        let sb = stress_maxima(red.model(), &red.state().q, &opts).unwrap();
+        let pairs = [
+            (
+                a.gear1[1].hypot(a.gear1[2]),
+                (a.gear1[1] - b.gear1[1]).hypot(a.gear1[2] - b.gear1[2]),
+            ),
+            (a.mesh_force, a.mesh_force - b.mesh_force),
+            (sa.von_mises.value, sa.von_mises.value - sb.von_mises.value),
+            (sa.unified.value, sa.unified.value - sb.unified.value),
+        ];
+        for (i, (v, d)) in pairs.into_iter().enumerate() {
+            scale[i] = scale[i].max(v.abs());
+            dev[i] = dev[i].max(d.abs());
+        }
+    }
+    [0, 1, 2, 3].map(|i| dev[i] / scale[i])
+}
+
+#[test]
+fn forty_modes_are_within_one_percent_of_the_full_model() {
+    let spec = RotorSpec::paper();
+    let coarse = deviation(&spec, 5);
+    let fine = deviation(&spec, 40);
+    println!(
+        "relative deviation (gear 1 y–z, mesh force, von Mises, UST): m = 5 {coarse:?}, m = 40 {fine:?}"
+    );
+    for (i, name) in ["gear-1 displacement", "mesh force", "von Mises", "UST"]
+        .iter()
+        .enumerate()
+    {
+        assert!(fine[i] < 1e-2, "{name}: {:.3e} at m = 40", fine[i]);
+    }
+    // More modes, closer (the mesh force carries the 2.8 kHz mesh line: it converges last).
+    assert!(
+        fine[1] < coarse[1],
+        "mesh force: {:e} (m = 40) vs {:e} (m = 5)",
+        fine[1],
+        coarse[1]
+    );
+}
+
+#[test]
+fn refined_shafts_reduce_as_well() {
+    let spec = RotorSpec::from_stage(&StageParams {
+        shaft_elements: 32,
+        ..StageParams::paper()
+    });
+    let dev = deviation(&spec, 40);
+    for (i, name) in ["gear-1 displacement", "mesh force", "von Mises", "UST"]
+        .iter()
+        .enumerate()
+    {
+        assert!(
+            dev[i] < 1e-2,
+            "{name}: {:.3e} at m = 40, 32 elements per shaft",
+            dev[i]
+        );
+    }
+}
+
+#[test]
+fn reduced_state_round_trips_exactly_and_projects_physical_states() {
+    let spec = RotorSpec::paper();
+    let mut a = sim(&spec, 30, SolverKind::Fast);
+    let dt = a.dt();
+    a.advance_to(50.0 * dt).unwrap();
+    let saved: SimState = a.state().clone();
+    assert_eq!(saved.modal.len(), 3 * a.reduction().unwrap().r);
+    a.advance_to(150.0 * dt).unwrap();
+    let reference = a.state().clone();
+    a.restore(saved.clone()).unwrap();
+    a.advance_to(150.0 * dt).unwrap();
+    assert_eq!(
+        a.state(),
+        &reference,
+        "restored reduced state continues bit-identically"
+    );
+    // A physical state alone (no reduced coordinates) is projected: η = TᵀM0 q.
+    let mut b = sim(&spec, 30, SolverKind::Fast);
+    let physical = SimState {
+        modal: vec![],
+        ..saved.clone()
+    };
+    b.restore(physical).unwrap();
+    let err = max_abs(b.state().modal.iter().zip(&saved.modal).map(|(x, y)| x - y));
+    assert!(err < 1e-9 * max_abs(saved.modal.iter().copied()), "{err:e}");
+    // A state of another size is refused and the state kept.
+    let wrong = SimState {
+        modal: vec![0.0; 3],
+        ..saved
+    };
+    let before = b.state().clone();
+    assert!(matches!(b.restore(wrong), Err(StepError::InvalidStep(_))));
+    assert_eq!(b.state(), &before);
+}
+
+#[test]
+fn reduced_divergence_is_reported_and_the_state_kept() {
+    let options = SimulationOptions {
+        reduction: 20,
+        divergence_limit: 1e-9,
+        initial: InitialCondition::Rest,
+        ..SimulationOptions::default()
+    };
+    let mut s = Simulation::new(&RotorSpec::paper(), options, 126.0, 10_000.0 * RPM).unwrap();
+    let dt = s.dt();
+    let mut failed = None;
+    for _ in 0..100 {
+        let snapshot = s.state().clone();
+        if let Err(e) = s.step(dt) {
+            failed = Some((e, snapshot));
+            break;
+        }
+    }
+    let (err, snapshot) = failed.expect("a 1 nm limit must trip");
+    assert!(matches!(err, StepError::Diverged { .. }), "{err}");
+    assert!(err.to_string().contains("beyond the limit"), "{err}");
+    assert_eq!(s.state(), &snapshot);
+}
