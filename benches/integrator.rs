@@ -56,7 +56,11 @@ fn deviation(full: &[(f64, f64, f64)], spec: &RotorSpec, m: usize) -> [f64; 3] {
         red.advance_to((k + 50) as f64 * 1e-3).unwrap();
         let o = red.outputs();
         let s = stress_maxima(red.model(), &red.state().q, &StressOptions::default()).unwrap();
-        let r = (o.gear1[1].hypot(o.gear1[2]), o.mesh_force, s.von_mises.value);
+        let r = (
+            o.gear1[1].hypot(o.gear1[2]),
+            o.mesh_force,
+            s.von_mises.value,
+        );
         for (i, (a, b)) in [(f.0, r.0), (f.1, r.1), (f.2, r.2)].into_iter().enumerate() {
             dev[i] = dev[i].max((a - b).abs());
             peak[i] = peak[i].max(a.abs());
@@ -92,7 +96,8 @@ fn main() {
         let dof = 12 * (n + 1);
         let (full, setup_f) = per_step(&spec, SolverKind::Fast, 0, 100_000 / (n / 8));
         let (red, setup_r) = per_step(&spec, SolverKind::Fast, 40, 100_000);
-        let dense = (n <= 16).then(|| per_step(&spec, SolverKind::DenseReference, 0, 400 / (n / 8)).0);
+        let dense =
+            (n <= 16).then(|| per_step(&spec, SolverKind::DenseReference, 0, 400 / (n / 8)).0);
         println!(
             "{:>8} {:>5} {:>9.3} {:>11} {:>8} {:>9.2} {:>9.3} {:>10.2} {:>9.2} {:>8.2}s {:>8.2}s",
             n,
@@ -109,7 +114,9 @@ fn main() {
         );
     }
     println!();
-    println!("modal reduction vs the full model, paper case, 0.05–0.2 s (relative to the full model's peak):");
+    println!(
+        "modal reduction vs the full model, paper case, 0.05–0.2 s (relative to the full model's peak):"
+    );
     println!(
         "{:>4} {:>4} {:>10} {:>12} {:>12} {:>12}",
         "m", "r", "µs/step", "gear-1 disp", "mesh force", "von Mises"
@@ -120,8 +127,13 @@ fn main() {
         .map(|k| {
             full.advance_to(k as f64 * 1e-3).unwrap();
             let o = full.outputs();
-            let s = stress_maxima(full.model(), &full.state().q, &StressOptions::default()).unwrap();
-            (o.gear1[1].hypot(o.gear1[2]), o.mesh_force, s.von_mises.value)
+            let s =
+                stress_maxima(full.model(), &full.state().q, &StressOptions::default()).unwrap();
+            (
+                o.gear1[1].hypot(o.gear1[2]),
+                o.mesh_force,
+                s.von_mises.value,
+            )
         })
         .collect();
     for m in [5usize, 10, 20, 40, 80] {

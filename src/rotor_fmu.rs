@@ -436,7 +436,9 @@ impl FmuModel for RotorFmu {
             return Err(bad(
                 "solver.reduction",
                 reduction,
-                &format!("must be 0 (full model) or a number of modes in [1, {MAX_REDUCTION_MODES}]"),
+                &format!(
+                    "must be 0 (full model) or a number of modes in [1, {MAX_REDUCTION_MODES}]"
+                ),
             ));
         }
         let gamma = p.finite(VR_NEWMARK_GAMMA, "newmark.gamma")?;
