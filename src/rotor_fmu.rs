@@ -64,16 +64,12 @@ pub const MIN_SOLVER_DT: f64 = 1e-8;
 /// Largest `model.config` file read [bytes].
 pub const MAX_CONFIG_BYTES: u64 = 16 << 20;
 
-/// Largest `shaft.elements`: 64 (780 DOF, the largest size benchmarked) builds in about
-/// 1.5 s; the build's dense modal analysis grows with the cube of the size (measured: 50
-/// elements 0.8 s, 100 elements 7 s, 200 elements 37 s), and a restored FMU state may
-/// rebuild the model, so larger values are refused rather than stall the master.
-pub const MAX_SHAFT_ELEMENTS: i32 = 64;
-
-/// Largest `shaft.elements` with a modal reduction (`solver.reduction` > 0): the build
-/// then needs no dense eigen-analysis (subspace iteration on the banded structure; 128
-/// elements, 1,548 DOF, build in ≈ 1 s).
-pub const MAX_REDUCED_SHAFT_ELEMENTS: i32 = 128;
+/// Largest `shaft.elements`: 128 (1,548 DOF, the largest size benchmarked) builds in about
+/// 1 s (above 780 DOF the natural frequencies come from a Ritz basis; the dense
+/// gyroscopic analysis took 24 s there), and its dense static solution and initial
+/// acceleration grow with the cube of the size; a restored FMU state may rebuild the
+/// model, so larger values are refused rather than stall the master.
+pub const MAX_SHAFT_ELEMENTS: i32 = 128;
 
 /// Largest `solver.reduction` (number of modes).
 pub const MAX_REDUCTION_MODES: i32 = 1000;
@@ -160,18 +156,12 @@ impl Params<'_> {
 fn stage_from_parameters(p: &Params<'_>, nominal_torque: f64) -> Result<StageParams, String> {
     let paper = StageParams::paper();
     let elements = p.0.integer(VR_SHAFT_ELEMENTS);
-    let max = if p.0.integer(VR_SOLVER_REDUCTION) > 0 {
-        MAX_REDUCED_SHAFT_ELEMENTS
-    } else {
-        MAX_SHAFT_ELEMENTS
-    };
-    if !(2..=max).contains(&elements) || elements % 2 != 0 {
+    if !(2..=MAX_SHAFT_ELEMENTS).contains(&elements) || elements % 2 != 0 {
         return Err(bad(
             "shaft.elements",
             elements,
             &format!(
-                "must be even and in [2, {max}] (each gear sits at the middle node of its shaft; \
-                 up to {MAX_REDUCED_SHAFT_ELEMENTS} with solver.reduction > 0)"
+                "must be even and in [2, {MAX_SHAFT_ELEMENTS}] (each gear sits at the middle node of its shaft)"
             ),
         ));
     }

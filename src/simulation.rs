@@ -169,6 +169,13 @@ pub enum SetupError {
     },
 }
 
+/// Full models up to this many DOF (64 elements per shaft) report the natural frequencies
+/// of the dense gyroscopic analysis; larger ones those of a Ritz basis of
+/// [`RITZ_FREQUENCY_MODES`] modes plus the attachment vectors (the lowest ten agree with
+/// the dense analysis to its own round-off, ≈ 1e-8 at the lowest mode).
+const DENSE_MODAL_DOF: usize = 780;
+const RITZ_FREQUENCY_MODES: usize = 60;
+
 /// An unbalance on a gear node.
 #[derive(Debug, Clone, Copy)]
 struct Unbalance {
@@ -421,7 +428,16 @@ impl Simulation {
         // Natural frequencies of the coupled system (mean mesh): at rest for the Rayleigh
         // band, and with the gyroscopic terms at the start speed (MODEL.md's modal.f*);
         // with a reduction, those of the reduced system (no O(n³) analysis).
-        let (basis, rest_frequencies, natural_frequencies) = if options.reduction > 0 {
+        // Large full models take their frequencies from a Ritz basis as well (the dense
+        // gyroscopic analysis is O(n³): 3 s at 780 DOF, 24 s at 1,548).
+        let ritz_modes = if options.reduction > 0 {
+            options.reduction
+        } else if n > DENSE_MODAL_DOF {
+            RITZ_FREQUENCY_MODES
+        } else {
+            0
+        };
+        let (basis, rest_frequencies, natural_frequencies) = if ritz_modes > 0 {
             let v: Vec<f64> = model
                 .mesh
                 .as_ref()
@@ -436,10 +452,11 @@ impl Simulation {
                     .map(|m| (&mesh_idx[..], &v[..], m.mean_normal_stiffness())),
             };
             let attach = attachment_dofs(spec, &iperm);
-            let basis = reduction_basis(&structure, options.reduction, &attach)?;
+            let basis = reduction_basis(&structure, ritz_modes, &attach)?;
             let g_r = reduced::project(&g, &basis);
             let (rest, at_speed) = reduced::frequencies(&basis, &g_r, speed)?;
-            (Some((basis, g_r)), rest, at_speed)
+            let kept = (options.reduction > 0).then_some((basis, g_r));
+            (kept, rest, at_speed)
         } else {
             let k_coupled = &model.stiffness + model.mean_mesh_stiffness();
             let modes = undamped_modes(m0_dense.as_ref(), k_coupled.as_ref())?;
@@ -633,7 +650,9 @@ impl Simulation {
     }
 
     /// Undamped natural frequencies of the coupled system (mean mesh) at the start speed,
-    /// gyroscopic terms included [Hz], ascending, rigid modes excluded.
+    /// gyroscopic terms included [Hz], ascending, rigid modes excluded: of the dense
+    /// analysis for full models up to 780 DOF, otherwise of the reduced system (the
+    /// reduction's, or a 60-mode Ritz basis) — the higher ones then approximate.
     pub fn natural_frequencies(&self) -> &[f64] {
         &self.natural_frequencies
     }

@@ -311,3 +311,31 @@ fn reduced_divergence_is_reported_and_the_state_kept() {
     assert!(err.to_string().contains("beyond the limit"), "{err}");
     assert_eq!(s.state(), &snapshot);
 }
+
+#[test]
+fn large_full_models_take_their_frequencies_from_a_ritz_basis() {
+    // 66 elements per shaft (804 DOF): above the dense-analysis limit of 780 DOF. Second
+    // method: the dense gyroscopic analysis of the same matrices (no unbalance masses).
+    use helical_gear_rotor::eccentric_mass::UnbalanceModel;
+    use helical_gear_rotor::modal::rotor_modes_at_speed;
+    let spec = RotorSpec::from_stage(&StageParams {
+        shaft_elements: 66,
+        ..StageParams::paper()
+    });
+    let options = SimulationOptions {
+        unbalance_model: UnbalanceModel::None,
+        ..SimulationOptions::default()
+    };
+    let start = std::time::Instant::now();
+    let s = Simulation::new(&spec, options, 126.0, 10_000.0 * RPM).unwrap();
+    println!("set-up of 804 DOF: {:?}", start.elapsed());
+    let km = s.model().mean_mesh_stiffness();
+    let modes = rotor_modes_at_speed(s.model(), 10_000.0 * RPM, Some(km.as_ref()), None).unwrap();
+    // The dense solvers' absolute error ≈ ε·ω²_max (ω_max ≈ 2π·1e5 rad/s) is ≈ 2.5e-8
+    // relative at the 6.4 Hz mode (it jitters by 6e-8 between 64 and 66 elements, while
+    // the Ritz values agree to 2e-10 there): 2e-7 bounds both methods' round-off.
+    for (a, m) in s.natural_frequencies().iter().zip(&modes).take(10) {
+        let b = m.frequency_hz;
+        assert!((a - b).abs() < 2e-7 * b, "{a} vs {b} Hz");
+    }
+}

@@ -305,7 +305,8 @@ fn every_integer_parameter_refuses_invalid_codes_naming_itself() {
                 (1, Some(true)),
                 (3, Some(true)),
                 (2, Some(false)),
-                (66, Some(true)), // above the cap of 64 (a 37 s build at 200)
+                (66, Some(false)), // above 780 DOF: natural frequencies from a Ritz basis
+                (130, Some(true)), // above the cap of 128 (dense static solve, O(n³))
                 (1_000_000, Some(true)),
                 (i32::MAX, Some(true)),
                 (i32::MIN, Some(true)),

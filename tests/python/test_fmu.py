@@ -294,8 +294,8 @@ def test_illegal_call_is_an_error(unpacked):
 
 def test_modal_reduction_follows_the_full_model_and_round_trips(unpacked):
     """solver.reduction = 40 against the full model over 0.03 s of the paper case, its
-    state through serialize/deserialize, and 128 elements per shaft (allowed only
-    with a reduction)."""
+    state through serialize/deserialize, and 128 elements per shaft (the cap: 130 is
+    refused)."""
     _, md = unpacked
     v = vrs(md)
     names = ["gear1.y", "gear1.z", "mesh.force", "stress.von_mises_max"]
@@ -328,7 +328,8 @@ def test_modal_reduction_follows_the_full_model_and_round_trips(unpacked):
     y = big.getReal(refs)
     assert all(math.isfinite(x) for x in y)
     assert abs(y[0] - a[19, 0]) < 1e-2 * np.max(np.abs(a[:, 0]))  # converged discretization
-    refused = slave(unpacked, "refused", integers={"shaft.elements": 128}, initialize=False)
+    refused = slave(unpacked, "refused", integers={"solver.reduction": 40, "shaft.elements": 130},
+                    initialize=False)
     with pytest.raises(Exception):
         refused.exitInitializationMode()
     for s in (full, red, fresh, big):
