@@ -17,6 +17,7 @@ pub mod error;
 pub mod fmi;
 pub mod gear_geometry;
 pub mod gear_mesh;
+pub mod kernels;
 pub mod load_coupling;
 pub mod mesh_stiffness;
 pub mod modal;

@@ -873,7 +873,6 @@ impl Simulation {
         next: &Inputs,
     ) -> Result<(), StepError> {
         let ci = self.cache_index(nc, next.speed, self.state.time)?;
-        let n = self.model.dof_count();
         let r = self.rank;
         let (dt, gamma, beta) = (nc.dt, self.options.newmark.gamma, self.options.newmark.beta);
         let (c_q, c_v) = (dt * dt * (0.5 - beta), dt * (1.0 - gamma));
@@ -940,11 +939,11 @@ impl Simulation {
                     time: self.state.time,
                 });
             }
-            for (j, &xj) in w.x.iter().enumerate() {
-                for (q, z) in w.rhs.iter_mut().zip(&cache.z[j * n..(j + 1) * n]) {
-                    *q -= z * xj;
-                }
-            }
+            pulp::Arch::new().dispatch(crate::kernels::SubMatVec {
+                y: &mut w.rhs,
+                m: &cache.z,
+                c: &w.x,
+            });
         }
         // Δq = Δt q̇ + Δt²(½ − β) q̈ + βΔt² q̈_{n+1}, back in model order.
         let st = &self.state;

@@ -20,6 +20,7 @@ use super::{
 use crate::banded::BlockBand;
 use crate::eccentric_mass::UnbalanceModel;
 use crate::error::AnalysisError;
+use crate::kernels::SubMatVec;
 use crate::modal::complex_modes;
 use crate::modal_reduction::ReductionBasis;
 use crate::newmark::NewmarkConstants;
@@ -567,37 +568,6 @@ impl Reduced {
             w.dq[i] = dt * etad[i] + c_q * etadd[i] + bdt2 * w.y[i];
         }
         Ok(())
-    }
-}
-
-/// y −= M c for column-major M (y.len() rows): the reduced step's O(r²) work, with fused
-/// multiply–adds on the widest vectors the CPU offers (pulp dispatches at run time).
-struct SubMatVec<'a> {
-    y: &'a mut [f64],
-    m: &'a [f64],
-    c: &'a [f64],
-}
-
-impl pulp::WithSimd for SubMatVec<'_> {
-    type Output = ();
-
-    #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, simd: S) {
-        let r = self.y.len();
-        let (yh, yt) = S::as_mut_simd_f64s(self.y);
-        for (col, &cj) in self.m.chunks_exact(r).zip(self.c) {
-            if cj == 0.0 {
-                continue;
-            }
-            let (mh, mt) = S::as_simd_f64s(col);
-            let cs = simd.splat_f64s(-cj);
-            for (y, m) in yh.iter_mut().zip(mh) {
-                *y = simd.mul_add_f64s(*m, cs, *y);
-            }
-            for (y, m) in yt.iter_mut().zip(mt) {
-                *y -= m * cj;
-            }
-        }
     }
 }
 
