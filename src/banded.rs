@@ -1,30 +1,20 @@
-//! Banded matrices: storage, matrix–vector product and LU with partial pivoting
+//! Banded matrices: storage, matrix–vector products and LU with partial pivoting
 //! (LAPACK `dgbtrf`/`dgbtrs` algorithm, Golub & Van Loan §4.3). faer has dense and general
 //! sparse factorizations but no banded one; the node-major numbering of each shaft makes
 //! the effective Newmark matrix a narrow band, so this is the fast path's solver.
 //!
-//! Storage: column-major, `ld = 2·kl + ku + 1` entries per column; entry (i, j) of the
-//! matrix, |i − j| within the band, lives at `j·ld + kl + ku + i − j` (the first kl rows
-//! hold the fill-in of partial pivoting).
+//! [`BandMatrix`] storage, for the products: rows in chunks of [`CHUNK`], each chunk
+//! diagonal by diagonal; entry (i, j) with d = j + kl − i in 0..=kl + ku lives at
+//! `(i / CHUNK)·w·CHUNK + d·CHUNK + i % CHUNK` (w = kl + ku + 1; out-of-range entries are
+//! zero), so a chunk's output rows are sums of contiguous slices of x.
+//!
+//! LU factors: column-major, `ld = 2·kl + ku + 1` entries per column; entry (i, j) lives
+//! at `j·ld + kl + ku + i − j` (the first kl rows hold the fill-in of partial pivoting).
 
 use faer::MatRef;
 
-/// o −= a·x + b·y over a fixed window (unrolled and vectorized by the compiler).
-#[inline(always)]
-fn axpy2<const W: usize>(o: &mut [f64], a: &[f64], b: &[f64], x: f64, y: f64) {
-    let o: &mut [f64; W] = o.try_into().expect("window");
-    let a: &[f64; W] = a.try_into().expect("window");
-    let b: &[f64; W] = b.try_into().expect("window");
-    for k in 0..W {
-        o[k] -= a[k] * x + b[k] * y;
-    }
-}
-
-fn axpy2_any(o: &mut [f64], a: &[f64], b: &[f64], x: f64, y: f64) {
-    for ((o, p), q) in o.iter_mut().zip(a).zip(b) {
-        *o -= p * x + q * y;
-    }
-}
+/// Rows per chunk of the product storage.
+const CHUNK: usize = 4;
 
 /// o −= a·x over a fixed window.
 #[inline(always)]
@@ -52,27 +42,51 @@ fn axpy_dispatch(o: &mut [f64], a: &[f64], x: f64) {
     }
 }
 
+/// out[r] −= Σ_d a[d·CHUNK + r]·x[d + r] + b[d·CHUNK + r]·y[d + r] over one interior chunk
+/// of rows of width W (x, y start at the chunk's first column).
+#[inline(always)]
+fn chunk_sub_mul2<const W: usize>(a: &[f64], b: &[f64], x: &[f64], y: &[f64], out: &mut [f64]) {
+    let a = &a[..W * CHUNK];
+    let b = &b[..W * CHUNK];
+    let x = &x[..W + CHUNK - 1];
+    let y = &y[..W + CHUNK - 1];
+    let out: &mut [f64; CHUNK] = out.try_into().expect("chunk");
+    let mut acc = [0.0; CHUNK];
+    for d in 0..W {
+        for r in 0..CHUNK {
+            acc[r] += a[d * CHUNK + r] * x[d + r] + b[d * CHUNK + r] * y[d + r];
+        }
+    }
+    for r in 0..CHUNK {
+        out[r] -= acc[r];
+    }
+}
+
 /// A square band matrix with kl sub- and ku super-diagonals.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandMatrix {
     n: usize,
     kl: usize,
     ku: usize,
-    ld: usize,
     data: Vec<f64>,
 }
 
 impl BandMatrix {
     /// Zero band matrix.
     pub fn zeros(n: usize, kl: usize, ku: usize) -> Self {
-        let ld = 2 * kl + ku + 1;
+        let w = kl + ku + 1;
         BandMatrix {
             n,
             kl,
             ku,
-            ld,
-            data: vec![0.0; ld * n],
+            data: vec![0.0; n.div_ceil(CHUNK) * w * CHUNK],
         }
+    }
+
+    /// Index of entry (i, j) inside the band.
+    fn at(&self, i: usize, j: usize) -> usize {
+        let w = self.kl + self.ku + 1;
+        (i / CHUNK) * w * CHUNK + (j + self.kl - i) * CHUNK + i % CHUNK
     }
 
     /// Copy the band of a dense matrix; entries outside the band must be zero.
@@ -81,7 +95,8 @@ impl BandMatrix {
         let mut b = BandMatrix::zeros(n, kl, ku);
         for j in 0..n {
             for i in j.saturating_sub(ku)..(j + kl + 1).min(n) {
-                b.data[j * b.ld + kl + ku + i - j] = a[(i, j)];
+                let k = b.at(i, j);
+                b.data[k] = a[(i, j)];
             }
         }
         b
@@ -97,44 +112,64 @@ impl BandMatrix {
         if i + self.ku < j || i > j + self.kl {
             0.0
         } else {
-            self.data[j * self.ld + self.kl + self.ku + i - j]
+            self.data[self.at(i, j)]
         }
     }
 
     /// y += alpha·A·x.
     pub fn mul_add(&self, alpha: f64, x: &[f64], y: &mut [f64]) {
-        let off = self.kl + self.ku;
-        for (j, &xj) in x.iter().enumerate().take(self.n) {
-            let ax = alpha * xj;
-            if ax == 0.0 {
-                continue;
-            }
-            let col = &self.data[j * self.ld..(j + 1) * self.ld];
-            let lo = j.saturating_sub(self.ku);
-            let hi = (j + self.kl + 1).min(self.n);
-            for (yi, a) in y[lo..hi].iter_mut().zip(&col[off + lo - j..off + hi - j]) {
-                *yi += ax * a;
-            }
+        let (n, kl) = (self.n, self.kl);
+        for (i, yi) in y.iter_mut().enumerate().take(n) {
+            let lo = i.saturating_sub(kl);
+            let hi = (i + self.ku + 1).min(n);
+            let s: f64 = (lo..hi).map(|j| self.data[self.at(i, j)] * x[j]).sum();
+            *yi += alpha * s;
         }
     }
 
     /// out −= A·x + B·y for two band matrices of the same widths (one pass over both).
     pub fn sub_mul2(a: &BandMatrix, b: &BandMatrix, x: &[f64], y: &[f64], out: &mut [f64]) {
         debug_assert_eq!((a.n, a.kl, a.ku), (b.n, b.kl, b.ku));
-        let (n, kl, ku, ld) = (a.n, a.kl, a.ku, a.ld);
-        let off = kl + ku;
-        for j in 0..n {
-            let (xj, yj) = (x[j], y[j]);
-            let lo = j.saturating_sub(ku);
-            let hi = (j + kl + 1).min(n);
-            let r0 = j * ld + off + lo - j;
-            let ca = &a.data[r0..r0 + hi - lo];
-            let cb = &b.data[r0..r0 + hi - lo];
-            let o = &mut out[lo..hi];
-            match hi - lo {
-                15 => axpy2::<15>(o, ca, cb, xj, yj),
-                3 => axpy2::<3>(o, ca, cb, xj, yj),
-                _ => axpy2_any(o, ca, cb, xj, yj),
+        let (n, kl, ku) = (a.n, a.kl, a.ku);
+        let w = kl + ku + 1;
+        let (x, y, out) = (&x[..n], &y[..n], &mut out[..n]);
+        let chunks = a
+            .data
+            .chunks_exact(w * CHUNK)
+            .zip(b.data.chunks_exact(w * CHUNK));
+        for (c, (ca, cb)) in chunks.enumerate() {
+            let i0 = c * CHUNK;
+            if i0 >= kl && i0 + CHUNK + ku <= n {
+                // All columns i0 − kl .. i0 + CHUNK + ku exist.
+                let (xs, ys) = (&x[i0 - kl..], &y[i0 - kl..]);
+                let o = &mut out[i0..i0 + CHUNK];
+                match w {
+                    15 => chunk_sub_mul2::<15>(ca, cb, xs, ys, o),
+                    3 => chunk_sub_mul2::<3>(ca, cb, xs, ys, o),
+                    _ => {
+                        for (r, o) in o.iter_mut().enumerate() {
+                            let s: f64 = (0..w)
+                                .map(|d| {
+                                    ca[d * CHUNK + r] * xs[d + r] + cb[d * CHUNK + r] * ys[d + r]
+                                })
+                                .sum();
+                            *o -= s;
+                        }
+                    }
+                }
+            } else {
+                let rows = i0..(i0 + CHUNK).min(n);
+                for (r, (i, o)) in rows.clone().zip(&mut out[rows]).enumerate() {
+                    let lo = i.saturating_sub(kl);
+                    let hi = (i + ku + 1).min(n);
+                    let s: f64 = (lo..hi)
+                        .map(|j| {
+                            let d = j + kl - i;
+                            ca[d * CHUNK + r] * x[j] + cb[d * CHUNK + r] * y[j]
+                        })
+                        .sum();
+                    *o -= s;
+                }
             }
         }
     }
@@ -152,10 +187,39 @@ impl BandMatrix {
     /// the solve is cheaper; if a multiplier exceeds 1e3 in magnitude the factorization is
     /// redone with partial pivoting (LAPACK dgbtrf's algorithm), whose U has kl + ku.
     pub fn lu(self) -> Option<BandLu> {
-        let backup = self.clone();
-        match self.factor(false) {
+        match Factors::new(&self).factor(false) {
             Some(lu) if lu.growth <= 1e3 => Some(lu),
-            _ => backup.factor(true),
+            _ => Factors::new(&self).factor(true),
+        }
+    }
+}
+
+/// Column-major band storage with room for the fill-in of pivoting (module docs).
+#[derive(Debug, Clone, PartialEq)]
+struct Factors {
+    n: usize,
+    kl: usize,
+    ku: usize,
+    ld: usize,
+    data: Vec<f64>,
+}
+
+impl Factors {
+    fn new(a: &BandMatrix) -> Self {
+        let (n, kl, ku) = (a.n, a.kl, a.ku);
+        let ld = 2 * kl + ku + 1;
+        let mut data = vec![0.0; ld * n];
+        for j in 0..n {
+            for i in j.saturating_sub(ku)..(j + kl + 1).min(n) {
+                data[j * ld + kl + ku + i - j] = a.data[a.at(i, j)];
+            }
+        }
+        Factors {
+            n,
+            kl,
+            ku,
+            ld,
+            data,
         }
     }
 
@@ -225,7 +289,7 @@ impl BandMatrix {
 /// The LU factors of a band matrix.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandLu {
-    a: BandMatrix,
+    a: Factors,
     piv: Vec<usize>,
     /// Super-diagonals of U (ku without pivoting, kl + ku with).
     upper: usize,
@@ -255,7 +319,7 @@ impl BandLu {
 
     /// The band substitutions (with the row interchanges if pivoted).
     fn solve_band(&self, b: &mut [f64]) {
-        let BandMatrix {
+        let Factors {
             n,
             kl,
             ku,
@@ -364,7 +428,7 @@ fn mat_mul(p: &[f64], q: &[f64], b: usize) -> Vec<f64> {
 impl BlockTri {
     /// The block form of a no-pivot band LU, with the smallest block size for which L and U
     /// are block bidiagonal and which divides n; `None` if none up to [`MAX_BLOCK`] does.
-    fn from_lu(f: &BandMatrix) -> Option<Self> {
+    fn from_lu(f: &Factors) -> Option<Self> {
         let (n, kl, ku, ld) = (f.n, f.kl, f.ku, f.ld);
         let kv = kl + ku;
         let l = |i: usize, j: usize| {
