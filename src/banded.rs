@@ -130,46 +130,75 @@ impl BandMatrix {
     /// out −= A·x + B·y for two band matrices of the same widths (one pass over both).
     pub fn sub_mul2(a: &BandMatrix, b: &BandMatrix, x: &[f64], y: &[f64], out: &mut [f64]) {
         debug_assert_eq!((a.n, a.kl, a.ku), (b.n, b.kl, b.ku));
+        let n = a.n;
+        let (x, y, out) = (&x[..n], &y[..n], &mut out[..n]);
+        match a.kl + a.ku + 1 {
+            15 => Self::sub_mul2_fixed::<15>(a, b, x, y, out),
+            3 => Self::sub_mul2_fixed::<3>(a, b, x, y, out),
+            _ => Self::sub_mul2_any(a, b, x, y, out),
+        }
+    }
+
+    /// [`Self::sub_mul2`] for band width W: edge chunks run the same kernel on copies of
+    /// x and y padded with zeros (their matrix entries outside the matrix are zero).
+    fn sub_mul2_fixed<const W: usize>(
+        a: &BandMatrix,
+        b: &BandMatrix,
+        x: &[f64],
+        y: &[f64],
+        out: &mut [f64],
+    ) {
+        const PAD: usize = 32;
+        assert!(W + CHUNK - 1 <= PAD);
+        let (n, kl, ku) = (a.n, a.kl, a.ku);
+        let chunks = a
+            .data
+            .chunks_exact(W * CHUNK)
+            .zip(b.data.chunks_exact(W * CHUNK));
+        for (c, (ca, cb)) in chunks.enumerate() {
+            let i0 = c * CHUNK;
+            if i0 >= kl && i0 + CHUNK + ku <= n {
+                // All columns i0 − kl .. i0 + CHUNK + ku exist.
+                let (xs, ys) = (&x[i0 - kl..], &y[i0 - kl..]);
+                chunk_sub_mul2::<W>(ca, cb, xs, ys, &mut out[i0..i0 + CHUNK]);
+            } else {
+                let (mut xs, mut ys) = ([0.0; PAD], [0.0; PAD]);
+                for t in 0..W + CHUNK - 1 {
+                    if let Some(j) = (i0 + t).checked_sub(kl).filter(|&j| j < n) {
+                        xs[t] = x[j];
+                        ys[t] = y[j];
+                    }
+                }
+                let rows = i0..(i0 + CHUNK).min(n);
+                let mut o = [0.0; CHUNK];
+                o[..rows.len()].copy_from_slice(&out[rows.clone()]);
+                chunk_sub_mul2::<W>(ca, cb, &xs, &ys, &mut o);
+                out[rows.clone()].copy_from_slice(&o[..rows.len()]);
+            }
+        }
+    }
+
+    /// [`Self::sub_mul2`] for any band width.
+    fn sub_mul2_any(a: &BandMatrix, b: &BandMatrix, x: &[f64], y: &[f64], out: &mut [f64]) {
         let (n, kl, ku) = (a.n, a.kl, a.ku);
         let w = kl + ku + 1;
-        let (x, y, out) = (&x[..n], &y[..n], &mut out[..n]);
         let chunks = a
             .data
             .chunks_exact(w * CHUNK)
             .zip(b.data.chunks_exact(w * CHUNK));
         for (c, (ca, cb)) in chunks.enumerate() {
             let i0 = c * CHUNK;
-            if i0 >= kl && i0 + CHUNK + ku <= n {
-                // All columns i0 − kl .. i0 + CHUNK + ku exist.
-                let (xs, ys) = (&x[i0 - kl..], &y[i0 - kl..]);
-                let o = &mut out[i0..i0 + CHUNK];
-                match w {
-                    15 => chunk_sub_mul2::<15>(ca, cb, xs, ys, o),
-                    3 => chunk_sub_mul2::<3>(ca, cb, xs, ys, o),
-                    _ => {
-                        for (r, o) in o.iter_mut().enumerate() {
-                            let s: f64 = (0..w)
-                                .map(|d| {
-                                    ca[d * CHUNK + r] * xs[d + r] + cb[d * CHUNK + r] * ys[d + r]
-                                })
-                                .sum();
-                            *o -= s;
-                        }
-                    }
-                }
-            } else {
-                let rows = i0..(i0 + CHUNK).min(n);
-                for (r, (i, o)) in rows.clone().zip(&mut out[rows]).enumerate() {
-                    let lo = i.saturating_sub(kl);
-                    let hi = (i + ku + 1).min(n);
-                    let s: f64 = (lo..hi)
-                        .map(|j| {
-                            let d = j + kl - i;
-                            ca[d * CHUNK + r] * x[j] + cb[d * CHUNK + r] * y[j]
-                        })
-                        .sum();
-                    *o -= s;
-                }
+            let rows = i0..(i0 + CHUNK).min(n);
+            for (r, (i, o)) in rows.clone().zip(&mut out[rows]).enumerate() {
+                let lo = i.saturating_sub(kl);
+                let hi = (i + ku + 1).min(n);
+                let s: f64 = (lo..hi)
+                    .map(|j| {
+                        let d = j + kl - i;
+                        ca[d * CHUNK + r] * x[j] + cb[d * CHUNK + r] * y[j]
+                    })
+                    .sum();
+                *o -= s;
             }
         }
     }
@@ -633,25 +662,32 @@ impl BlockBand {
 
     /// LU of every block; `None` if one is singular.
     pub fn lu(self) -> Option<BlockBandLu> {
-        let blocks = self
-            .blocks
-            .into_iter()
-            .map(|(s, b)| b.lu().map(|lu| (s, lu)))
-            .collect::<Option<Vec<_>>>()?;
-        let steps = blocks
-            .iter()
-            .filter_map(|(_, lu)| lu.tri.as_ref().map(|t| t.nb))
-            .max()
-            .unwrap_or(0);
-        Some(BlockBandLu { blocks, steps })
+        let mut blocks = Vec::new();
+        let mut chains = Vec::new();
+        for (s, b) in self.blocks {
+            let mut lu = b.lu()?;
+            match lu.tri.take() {
+                Some(t) => chains.push((s, t)),
+                None => blocks.push((s, lu)),
+            }
+        }
+        let steps = chains.iter().map(|(_, t)| t.nb).max().unwrap_or(0);
+        Some(BlockBandLu {
+            blocks,
+            chains,
+            steps,
+        })
     }
 }
 
 /// LU factors of a [`BlockBand`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct BlockBandLu {
+    /// Blocks solved by band substitution (start, factors).
     blocks: Vec<(usize, BandLu)>,
-    /// Most blocks of a block-tridiagonal chain.
+    /// Block-tridiagonal blocks (start, factors).
+    chains: Vec<(usize, BlockTri)>,
+    /// Most blocks of a chain.
     steps: usize,
 }
 
@@ -661,25 +697,19 @@ impl BlockBandLu {
     /// chains overlap in the CPU.
     pub fn solve_in_place(&self, b: &mut [f64]) {
         for (start, lu) in &self.blocks {
-            if lu.tri.is_none() {
-                lu.solve_band(&mut b[*start..*start + lu.size()]);
-            }
+            lu.solve_band(&mut b[*start..*start + lu.size()]);
         }
         for k in 1..self.steps {
-            for (start, lu) in &self.blocks {
-                if let Some(t) = &lu.tri
-                    && k < t.nb
-                {
-                    t.forward(k, &mut b[*start..*start + lu.size()]);
+            for (start, t) in &self.chains {
+                if k < t.nb {
+                    t.forward(k, &mut b[*start..]);
                 }
             }
         }
         for s in 0..self.steps {
-            for (start, lu) in &self.blocks {
-                if let Some(t) = &lu.tri
-                    && s < t.nb
-                {
-                    t.backward(t.nb - 1 - s, &mut b[*start..*start + lu.size()]);
+            for (start, t) in &self.chains {
+                if s < t.nb {
+                    t.backward(t.nb - 1 - s, &mut b[*start..]);
                 }
             }
         }
