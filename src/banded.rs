@@ -3,13 +3,16 @@
 //! sparse factorizations but no banded one; the node-major numbering of each shaft makes
 //! the effective Newmark matrix a narrow band, so this is the fast path's solver.
 //!
-//! [`BandMatrix`] storage, for the products: rows in chunks of [`CHUNK`], each chunk
+//! [`BandMatrix`] storage, for the products: rows in chunks of `CHUNK` (4), each chunk
 //! diagonal by diagonal; entry (i, j) with d = j + kl − i in 0..=kl + ku lives at
 //! `(i / CHUNK)·w·CHUNK + d·CHUNK + i % CHUNK` (w = kl + ku + 1; out-of-range entries are
 //! zero), so a chunk's output rows are sums of contiguous slices of x.
 //!
 //! LU factors: column-major, `ld = 2·kl + ku + 1` entries per column; entry (i, j) lives
 //! at `j·ld + kl + ku + i − j` (the first kl rows hold the fill-in of partial pivoting).
+//! Unpivoted factors of a block-tridiagonal band (the shaft chains: 4 × 4 node blocks for
+//! the lateral DOFs, 1 × 1 for axial and torsion) are also regrouped per block
+//! (`BlockTri`) so that the solve's dependency chain advances a block at a time.
 
 use faer::MatRef;
 
