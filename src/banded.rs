@@ -1,30 +1,23 @@
-//! Banded matrices: storage, matrix–vector product and LU with partial pivoting
+//! Banded matrices: storage, matrix–vector products and LU with partial pivoting
 //! (LAPACK `dgbtrf`/`dgbtrs` algorithm, Golub & Van Loan §4.3). faer has dense and general
 //! sparse factorizations but no banded one; the node-major numbering of each shaft makes
 //! the effective Newmark matrix a narrow band, so this is the fast path's solver.
 //!
-//! Storage: column-major, `ld = 2·kl + ku + 1` entries per column; entry (i, j) of the
-//! matrix, |i − j| within the band, lives at `j·ld + kl + ku + i − j` (the first kl rows
-//! hold the fill-in of partial pivoting).
+//! [`BandMatrix`] storage, for the products: rows in chunks of `CHUNK` (4), each chunk
+//! diagonal by diagonal; entry (i, j) with d = j + kl − i in 0..=kl + ku lives at
+//! `(i / CHUNK)·w·CHUNK + d·CHUNK + i % CHUNK` (w = kl + ku + 1; out-of-range entries are
+//! zero), so a chunk's output rows are sums of contiguous slices of x.
+//!
+//! LU factors: column-major, `ld = 2·kl + ku + 1` entries per column; entry (i, j) lives
+//! at `j·ld + kl + ku + i − j` (the first kl rows hold the fill-in of partial pivoting).
+//! Unpivoted factors of a block-tridiagonal band (the shaft chains: 4 × 4 node blocks for
+//! the lateral DOFs, 1 × 1 for axial and torsion) are also regrouped per block
+//! (`BlockTri`) so that the solve's dependency chain advances a block at a time.
 
 use faer::MatRef;
 
-/// o −= a·x + b·y over a fixed window (unrolled and vectorized by the compiler).
-#[inline(always)]
-fn axpy2<const W: usize>(o: &mut [f64], a: &[f64], b: &[f64], x: f64, y: f64) {
-    let o: &mut [f64; W] = o.try_into().expect("window");
-    let a: &[f64; W] = a.try_into().expect("window");
-    let b: &[f64; W] = b.try_into().expect("window");
-    for k in 0..W {
-        o[k] -= a[k] * x + b[k] * y;
-    }
-}
-
-fn axpy2_any(o: &mut [f64], a: &[f64], b: &[f64], x: f64, y: f64) {
-    for ((o, p), q) in o.iter_mut().zip(a).zip(b) {
-        *o -= p * x + q * y;
-    }
-}
+/// Rows per chunk of the product storage.
+const CHUNK: usize = 4;
 
 /// o −= a·x over a fixed window.
 #[inline(always)]
@@ -52,27 +45,51 @@ fn axpy_dispatch(o: &mut [f64], a: &[f64], x: f64) {
     }
 }
 
+/// out[r] −= Σ_d a[d·CHUNK + r]·x[d + r] + b[d·CHUNK + r]·y[d + r] over one interior chunk
+/// of rows of width W (x, y start at the chunk's first column).
+#[inline(always)]
+fn chunk_sub_mul2<const W: usize>(a: &[f64], b: &[f64], x: &[f64], y: &[f64], out: &mut [f64]) {
+    let a = &a[..W * CHUNK];
+    let b = &b[..W * CHUNK];
+    let x = &x[..W + CHUNK - 1];
+    let y = &y[..W + CHUNK - 1];
+    let out: &mut [f64; CHUNK] = out.try_into().expect("chunk");
+    let mut acc = [0.0; CHUNK];
+    for d in 0..W {
+        for r in 0..CHUNK {
+            acc[r] += a[d * CHUNK + r] * x[d + r] + b[d * CHUNK + r] * y[d + r];
+        }
+    }
+    for r in 0..CHUNK {
+        out[r] -= acc[r];
+    }
+}
+
 /// A square band matrix with kl sub- and ku super-diagonals.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandMatrix {
     n: usize,
     kl: usize,
     ku: usize,
-    ld: usize,
     data: Vec<f64>,
 }
 
 impl BandMatrix {
     /// Zero band matrix.
     pub fn zeros(n: usize, kl: usize, ku: usize) -> Self {
-        let ld = 2 * kl + ku + 1;
+        let w = kl + ku + 1;
         BandMatrix {
             n,
             kl,
             ku,
-            ld,
-            data: vec![0.0; ld * n],
+            data: vec![0.0; n.div_ceil(CHUNK) * w * CHUNK],
         }
+    }
+
+    /// Index of entry (i, j) inside the band.
+    fn at(&self, i: usize, j: usize) -> usize {
+        let w = self.kl + self.ku + 1;
+        (i / CHUNK) * w * CHUNK + (j + self.kl - i) * CHUNK + i % CHUNK
     }
 
     /// Copy the band of a dense matrix; entries outside the band must be zero.
@@ -81,7 +98,8 @@ impl BandMatrix {
         let mut b = BandMatrix::zeros(n, kl, ku);
         for j in 0..n {
             for i in j.saturating_sub(ku)..(j + kl + 1).min(n) {
-                b.data[j * b.ld + kl + ku + i - j] = a[(i, j)];
+                let k = b.at(i, j);
+                b.data[k] = a[(i, j)];
             }
         }
         b
@@ -97,44 +115,93 @@ impl BandMatrix {
         if i + self.ku < j || i > j + self.kl {
             0.0
         } else {
-            self.data[j * self.ld + self.kl + self.ku + i - j]
+            self.data[self.at(i, j)]
         }
     }
 
     /// y += alpha·A·x.
     pub fn mul_add(&self, alpha: f64, x: &[f64], y: &mut [f64]) {
-        let off = self.kl + self.ku;
-        for (j, &xj) in x.iter().enumerate().take(self.n) {
-            let ax = alpha * xj;
-            if ax == 0.0 {
-                continue;
-            }
-            let col = &self.data[j * self.ld..(j + 1) * self.ld];
-            let lo = j.saturating_sub(self.ku);
-            let hi = (j + self.kl + 1).min(self.n);
-            for (yi, a) in y[lo..hi].iter_mut().zip(&col[off + lo - j..off + hi - j]) {
-                *yi += ax * a;
-            }
+        let (n, kl) = (self.n, self.kl);
+        for (i, yi) in y.iter_mut().enumerate().take(n) {
+            let lo = i.saturating_sub(kl);
+            let hi = (i + self.ku + 1).min(n);
+            let s: f64 = (lo..hi).map(|j| self.data[self.at(i, j)] * x[j]).sum();
+            *yi += alpha * s;
         }
     }
 
     /// out −= A·x + B·y for two band matrices of the same widths (one pass over both).
     pub fn sub_mul2(a: &BandMatrix, b: &BandMatrix, x: &[f64], y: &[f64], out: &mut [f64]) {
         debug_assert_eq!((a.n, a.kl, a.ku), (b.n, b.kl, b.ku));
-        let (n, kl, ku, ld) = (a.n, a.kl, a.ku, a.ld);
-        let off = kl + ku;
-        for j in 0..n {
-            let (xj, yj) = (x[j], y[j]);
-            let lo = j.saturating_sub(ku);
-            let hi = (j + kl + 1).min(n);
-            let r0 = j * ld + off + lo - j;
-            let ca = &a.data[r0..r0 + hi - lo];
-            let cb = &b.data[r0..r0 + hi - lo];
-            let o = &mut out[lo..hi];
-            match hi - lo {
-                15 => axpy2::<15>(o, ca, cb, xj, yj),
-                3 => axpy2::<3>(o, ca, cb, xj, yj),
-                _ => axpy2_any(o, ca, cb, xj, yj),
+        let n = a.n;
+        let (x, y, out) = (&x[..n], &y[..n], &mut out[..n]);
+        match a.kl + a.ku + 1 {
+            15 => Self::sub_mul2_fixed::<15>(a, b, x, y, out),
+            3 => Self::sub_mul2_fixed::<3>(a, b, x, y, out),
+            _ => Self::sub_mul2_any(a, b, x, y, out),
+        }
+    }
+
+    /// [`Self::sub_mul2`] for band width W: edge chunks run the same kernel on copies of
+    /// x and y padded with zeros (their matrix entries outside the matrix are zero).
+    fn sub_mul2_fixed<const W: usize>(
+        a: &BandMatrix,
+        b: &BandMatrix,
+        x: &[f64],
+        y: &[f64],
+        out: &mut [f64],
+    ) {
+        const PAD: usize = 32;
+        assert!(W + CHUNK - 1 <= PAD);
+        let (n, kl, ku) = (a.n, a.kl, a.ku);
+        let chunks = a
+            .data
+            .chunks_exact(W * CHUNK)
+            .zip(b.data.chunks_exact(W * CHUNK));
+        for (c, (ca, cb)) in chunks.enumerate() {
+            let i0 = c * CHUNK;
+            if i0 >= kl && i0 + CHUNK + ku <= n {
+                // All columns i0 − kl .. i0 + CHUNK + ku exist.
+                let (xs, ys) = (&x[i0 - kl..], &y[i0 - kl..]);
+                chunk_sub_mul2::<W>(ca, cb, xs, ys, &mut out[i0..i0 + CHUNK]);
+            } else {
+                let (mut xs, mut ys) = ([0.0; PAD], [0.0; PAD]);
+                for t in 0..W + CHUNK - 1 {
+                    if let Some(j) = (i0 + t).checked_sub(kl).filter(|&j| j < n) {
+                        xs[t] = x[j];
+                        ys[t] = y[j];
+                    }
+                }
+                let rows = i0..(i0 + CHUNK).min(n);
+                let mut o = [0.0; CHUNK];
+                o[..rows.len()].copy_from_slice(&out[rows.clone()]);
+                chunk_sub_mul2::<W>(ca, cb, &xs, &ys, &mut o);
+                out[rows.clone()].copy_from_slice(&o[..rows.len()]);
+            }
+        }
+    }
+
+    /// [`Self::sub_mul2`] for any band width.
+    fn sub_mul2_any(a: &BandMatrix, b: &BandMatrix, x: &[f64], y: &[f64], out: &mut [f64]) {
+        let (n, kl, ku) = (a.n, a.kl, a.ku);
+        let w = kl + ku + 1;
+        let chunks = a
+            .data
+            .chunks_exact(w * CHUNK)
+            .zip(b.data.chunks_exact(w * CHUNK));
+        for (c, (ca, cb)) in chunks.enumerate() {
+            let i0 = c * CHUNK;
+            let rows = i0..(i0 + CHUNK).min(n);
+            for (r, (i, o)) in rows.clone().zip(&mut out[rows]).enumerate() {
+                let lo = i.saturating_sub(kl);
+                let hi = (i + ku + 1).min(n);
+                let s: f64 = (lo..hi)
+                    .map(|j| {
+                        let d = j + kl - i;
+                        ca[d * CHUNK + r] * x[j] + cb[d * CHUNK + r] * y[j]
+                    })
+                    .sum();
+                *o -= s;
             }
         }
     }
@@ -152,10 +219,39 @@ impl BandMatrix {
     /// the solve is cheaper; if a multiplier exceeds 1e3 in magnitude the factorization is
     /// redone with partial pivoting (LAPACK dgbtrf's algorithm), whose U has kl + ku.
     pub fn lu(self) -> Option<BandLu> {
-        let backup = self.clone();
-        match self.factor(false) {
+        match Factors::new(&self).factor(false) {
             Some(lu) if lu.growth <= 1e3 => Some(lu),
-            _ => backup.factor(true),
+            _ => Factors::new(&self).factor(true),
+        }
+    }
+}
+
+/// Column-major band storage with room for the fill-in of pivoting (module docs).
+#[derive(Debug, Clone, PartialEq)]
+struct Factors {
+    n: usize,
+    kl: usize,
+    ku: usize,
+    ld: usize,
+    data: Vec<f64>,
+}
+
+impl Factors {
+    fn new(a: &BandMatrix) -> Self {
+        let (n, kl, ku) = (a.n, a.kl, a.ku);
+        let ld = 2 * kl + ku + 1;
+        let mut data = vec![0.0; ld * n];
+        for j in 0..n {
+            for i in j.saturating_sub(ku)..(j + kl + 1).min(n) {
+                data[j * ld + kl + ku + i - j] = a.data[a.at(i, j)];
+            }
+        }
+        Factors {
+            n,
+            kl,
+            ku,
+            ld,
+            data,
         }
     }
 
@@ -206,12 +302,18 @@ impl BandMatrix {
         }
         let upper = if pivot { kv } else { ku };
         let inv_diag = (0..n).map(|j| 1.0 / self.data[at(j, j)]).collect();
+        let tri = if pivot {
+            None
+        } else {
+            BlockTri::from_lu(&self)
+        };
         Some(BandLu {
             a: self,
             piv,
             upper,
             growth,
             inv_diag,
+            tri,
         })
     }
 }
@@ -219,7 +321,7 @@ impl BandMatrix {
 /// The LU factors of a band matrix.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandLu {
-    a: BandMatrix,
+    a: Factors,
     piv: Vec<usize>,
     /// Super-diagonals of U (ku without pivoting, kl + ku with).
     upper: usize,
@@ -227,12 +329,29 @@ pub struct BandLu {
     growth: f64,
     /// 1/U_jj (a multiplication per row instead of a division in every solve).
     inv_diag: Vec<f64>,
+    /// The same factors as a block-tridiagonal LU, when there is one (no pivoting).
+    tri: Option<BlockTri>,
 }
 
 impl BandLu {
     /// Solve A x = b in place (no allocation).
     pub fn solve_in_place(&self, b: &mut [f64]) {
-        let BandMatrix {
+        match &self.tri {
+            Some(t) => {
+                for k in 1..t.nb {
+                    t.forward(k, b);
+                }
+                for k in (0..t.nb).rev() {
+                    t.backward(k, b);
+                }
+            }
+            None => self.solve_band(b),
+        }
+    }
+
+    /// The band substitutions (with the row interchanges if pivoted).
+    fn solve_band(&self, b: &mut [f64]) {
+        let Factors {
             n,
             kl,
             ku,
@@ -273,6 +392,192 @@ impl BandLu {
     pub fn pivoted(&self) -> bool {
         self.upper > self.a.ku
     }
+
+    /// Block size of the block-tridiagonal solve, if it is used.
+    pub fn block_size(&self) -> Option<usize> {
+        self.tri.as_ref().map(|t| t.b)
+    }
+}
+
+/// Largest block size of the block-tridiagonal kernels.
+const MAX_BLOCK: usize = 8;
+
+/// A no-pivot band LU regrouped as a block-tridiagonal LU with B × B blocks, A = L′U′ with
+/// L′ unit block lower bidiagonal and U′ block upper bidiagonal (Golub & Van Loan §4.5.1):
+/// the solve is y_k = b_k − L_k y_{k−1}, x_k = S_k⁻¹ y_k − W_k x_{k+1} with
+/// L_k = L′_{k,k−1}, S_k = U′_kk, W_k = S_k⁻¹ U′_{k,k+1}. The dependency chain is one
+/// B × B product per block instead of one row per row, and B = 1 is the Thomas algorithm.
+#[derive(Debug, Clone, PartialEq)]
+struct BlockTri {
+    /// Block size B.
+    b: usize,
+    /// Number of blocks.
+    nb: usize,
+    /// Per block k: L_k, S_k⁻¹, W_k, each B × B column-major (L_0 = W_{nb−1} = 0).
+    data: Vec<f64>,
+}
+
+/// Inverse of a triangular B × B matrix (column-major, `lower` with a unit diagonal).
+fn tri_inverse(t: &[f64], b: usize, lower: bool) -> Vec<f64> {
+    let mut inv = vec![0.0; b * b];
+    for c in 0..b {
+        // Solve T x = e_c by substitution.
+        let mut x = vec![0.0; b];
+        x[c] = 1.0;
+        let rows: Vec<usize> = if lower {
+            (0..b).collect()
+        } else {
+            (0..b).rev().collect()
+        };
+        for &i in &rows {
+            let mut s = x[i];
+            for j in 0..b {
+                let inside = if lower { j < i } else { j > i };
+                if inside {
+                    s -= t[j * b + i] * x[j];
+                }
+            }
+            x[i] = if lower { s } else { s / t[i * b + i] };
+        }
+        inv[c * b..(c + 1) * b].copy_from_slice(&x);
+    }
+    inv
+}
+
+/// Product of two B × B column-major matrices.
+fn mat_mul(p: &[f64], q: &[f64], b: usize) -> Vec<f64> {
+    let mut r = vec![0.0; b * b];
+    for j in 0..b {
+        for k in 0..b {
+            for i in 0..b {
+                r[j * b + i] += p[k * b + i] * q[j * b + k];
+            }
+        }
+    }
+    r
+}
+
+impl BlockTri {
+    /// The block form of a no-pivot band LU, with the smallest block size for which L and U
+    /// are block bidiagonal and which divides n; `None` if none up to [`MAX_BLOCK`] does.
+    fn from_lu(f: &Factors) -> Option<Self> {
+        let (n, kl, ku, ld) = (f.n, f.kl, f.ku, f.ld);
+        let kv = kl + ku;
+        let l = |i: usize, j: usize| {
+            if i == j {
+                1.0
+            } else if i > j && i - j <= kl {
+                f.data[j * ld + kv + i - j]
+            } else {
+                0.0
+            }
+        };
+        let u = |i: usize, j: usize| {
+            if j >= i && j - i <= ku {
+                f.data[j * ld + kv + i - j]
+            } else {
+                0.0
+            }
+        };
+        let fits = |b: usize| {
+            n % b == 0
+                && (0..n).all(|j| {
+                    (j + 1..=(j + kl).min(n - 1)).all(|i| i / b <= j / b + 1 || l(i, j) == 0.0)
+                        && (j.saturating_sub(ku)..j).all(|i| j / b <= i / b + 1 || u(i, j) == 0.0)
+                })
+        };
+        let b = (1..=MAX_BLOCK.min(n.max(1))).find(|&b| fits(b))?;
+        let nb = n / b;
+        let block = |g: &dyn Fn(usize, usize) -> f64, r0: usize, c0: usize| -> Vec<f64> {
+            (0..b * b).map(|e| g(r0 + e % b, c0 + e / b)).collect()
+        };
+        let mut data = Vec::with_capacity(3 * b * b * nb);
+        let mut linv_prev = Vec::new();
+        for k in 0..nb {
+            let r0 = k * b;
+            let linv = tri_inverse(&block(&l, r0, r0), b, true);
+            let uinv = tri_inverse(&block(&u, r0, r0), b, false);
+            if k == 0 {
+                data.extend(std::iter::repeat_n(0.0, b * b));
+            } else {
+                data.extend(mat_mul(&block(&l, r0, r0 - b), &linv_prev, b));
+            }
+            data.extend(mat_mul(&uinv, &linv, b));
+            if k + 1 == nb {
+                data.extend(std::iter::repeat_n(0.0, b * b));
+            } else {
+                data.extend(mat_mul(&uinv, &block(&u, r0, r0 + b), b));
+            }
+            linv_prev = linv;
+        }
+        Some(BlockTri { b, nb, data })
+    }
+
+    /// y_k = b_k − L_k y_{k−1} for one block k ≥ 1 (b holds y up to block k − 1).
+    #[inline(always)]
+    fn forward(&self, k: usize, b: &mut [f64]) {
+        match self.b {
+            1 => tri_forward::<1>(&self.data, k, b),
+            2 => tri_forward::<2>(&self.data, k, b),
+            3 => tri_forward::<3>(&self.data, k, b),
+            4 => tri_forward::<4>(&self.data, k, b),
+            5 => tri_forward::<5>(&self.data, k, b),
+            6 => tri_forward::<6>(&self.data, k, b),
+            7 => tri_forward::<7>(&self.data, k, b),
+            _ => tri_forward::<MAX_BLOCK>(&self.data, k, b),
+        }
+    }
+
+    /// x_k = S_k⁻¹ y_k − W_k x_{k+1} for one block (b holds x from block k + 1 on).
+    #[inline(always)]
+    fn backward(&self, k: usize, b: &mut [f64]) {
+        let last = k + 1 == self.nb;
+        match self.b {
+            1 => tri_backward::<1>(&self.data, k, last, b),
+            2 => tri_backward::<2>(&self.data, k, last, b),
+            3 => tri_backward::<3>(&self.data, k, last, b),
+            4 => tri_backward::<4>(&self.data, k, last, b),
+            5 => tri_backward::<5>(&self.data, k, last, b),
+            6 => tri_backward::<6>(&self.data, k, last, b),
+            7 => tri_backward::<7>(&self.data, k, last, b),
+            _ => tri_backward::<MAX_BLOCK>(&self.data, k, last, b),
+        }
+    }
+}
+
+#[inline(always)]
+fn tri_forward<const B: usize>(data: &[f64], k: usize, b: &mut [f64]) {
+    let m = &data[3 * B * B * k..][..B * B];
+    let (head, tail) = b.split_at_mut(B * k);
+    let prev: &[f64; B] = head[B * (k - 1)..].try_into().expect("block");
+    let cur: &mut [f64; B] = (&mut tail[..B]).try_into().expect("block");
+    for j in 0..B {
+        for i in 0..B {
+            cur[i] -= m[j * B + i] * prev[j];
+        }
+    }
+}
+
+#[inline(always)]
+fn tri_backward<const B: usize>(data: &[f64], k: usize, last: bool, b: &mut [f64]) {
+    let d = &data[3 * B * B * k..][..3 * B * B];
+    let (head, tail) = b.split_at_mut(B * (k + 1));
+    let cur: &mut [f64; B] = (&mut head[B * k..]).try_into().expect("block");
+    let mut acc = [0.0; B];
+    for j in 0..B {
+        for i in 0..B {
+            acc[i] += d[B * B + j * B + i] * cur[j];
+        }
+    }
+    if !last {
+        let next: &[f64; B] = tail[..B].try_into().expect("block");
+        for j in 0..B {
+            for i in 0..B {
+                acc[i] -= d[2 * B * B + j * B + i] * next[j];
+            }
+        }
+    }
+    *cur = acc;
 }
 
 /// Independent diagonal blocks of a permuted matrix P·A·Pᵀ, each stored as a band: the
@@ -360,26 +665,56 @@ impl BlockBand {
 
     /// LU of every block; `None` if one is singular.
     pub fn lu(self) -> Option<BlockBandLu> {
-        let blocks = self
-            .blocks
-            .into_iter()
-            .map(|(s, b)| b.lu().map(|lu| (s, lu)))
-            .collect::<Option<Vec<_>>>()?;
-        Some(BlockBandLu { blocks })
+        let mut blocks = Vec::new();
+        let mut chains = Vec::new();
+        for (s, b) in self.blocks {
+            let mut lu = b.lu()?;
+            match lu.tri.take() {
+                Some(t) => chains.push((s, t)),
+                None => blocks.push((s, lu)),
+            }
+        }
+        let steps = chains.iter().map(|(_, t)| t.nb).max().unwrap_or(0);
+        Some(BlockBandLu {
+            blocks,
+            chains,
+            steps,
+        })
     }
 }
 
 /// LU factors of a [`BlockBand`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct BlockBandLu {
+    /// Blocks solved by band substitution (start, factors).
     blocks: Vec<(usize, BandLu)>,
+    /// Block-tridiagonal blocks (start, factors).
+    chains: Vec<(usize, BlockTri)>,
+    /// Most blocks of a chain.
+    steps: usize,
 }
 
 impl BlockBandLu {
-    /// Solve in place (solver order, no allocation).
+    /// Solve in place (solver order, no allocation). The block-tridiagonal chains advance
+    /// in lockstep, one block of each per step, so that their independent dependency
+    /// chains overlap in the CPU.
     pub fn solve_in_place(&self, b: &mut [f64]) {
         for (start, lu) in &self.blocks {
-            lu.solve_in_place(&mut b[*start..*start + lu.size()]);
+            lu.solve_band(&mut b[*start..*start + lu.size()]);
+        }
+        for k in 1..self.steps {
+            for (start, t) in &self.chains {
+                if k < t.nb {
+                    t.forward(k, &mut b[*start..]);
+                }
+            }
+        }
+        for s in 0..self.steps {
+            for (start, t) in &self.chains {
+                if s < t.nb {
+                    t.backward(t.nb - 1 - s, &mut b[*start..]);
+                }
+            }
         }
     }
 
