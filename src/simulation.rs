@@ -225,9 +225,7 @@ struct FastCache {
 /// Preallocated work vectors of the fast step.
 #[derive(Debug, Clone)]
 struct Work {
-    /// Step increment Δq (model order).
-    dq: Vec<f64>,
-    /// Predictors q̃, ṽ in solver order.
+    /// Predictors q̃, ṽ in solver order (the next q, q̇ at the end of a fast step).
     qt: Vec<f64>,
     vt: Vec<f64>,
     q: Vec<f64>,
@@ -562,7 +560,6 @@ impl Simulation {
             caches: Vec::new(),
             factorizations: 0,
             work: Work {
-                dq: vec![0.0; n],
                 qt: vec![0.0; n],
                 vt: vec![0.0; n],
                 q: vec![0.0; n],
@@ -582,21 +579,23 @@ impl Simulation {
         };
         if sim.options.initial == InitialCondition::Static {
             match &sim.reduced {
-                None => sim.state.q = sim.static_solution(torque)?,
+                None => sim.state.q = permute(&sim.static_solution(torque)?, &sim.perm),
                 Some(red) => {
                     let eta = red.static_coordinates(torque)?;
                     sim.state.modal[..eta.len()].copy_from_slice(&eta);
                 }
             }
         }
+        sim.physical.take();
         let acc = sim.consistent_acceleration()?;
         match &sim.reduced {
-            None => sim.state.qdd = acc,
+            None => sim.state.qdd = permute(&acc, &sim.perm),
             Some(red) => {
                 let r = red.size();
                 sim.state.modal[2 * r..].copy_from_slice(&acc);
             }
         }
+        sim.physical.take();
         Ok(sim)
     }
 
@@ -613,11 +612,12 @@ impl Simulation {
     /// q̈(0) (η̈(0) with a reduction) from M q̈ = F − C q̇ − K q at the current state.
     fn consistent_acceleration(&self) -> Result<Vec<f64>, AnalysisError> {
         let st = &self.state;
+        let physical = self.state();
         let (sys, q, qd) = match &self.reduced {
             None => (
-                self.dense_system(st.driver_angle, &st.inputs, &st.q),
-                col(&st.q),
-                col(&st.qd),
+                self.dense_system(st.driver_angle, &st.inputs, &physical.q),
+                col(&physical.q),
+                col(&physical.qd),
             ),
             Some(red) => {
                 let r = red.size();
@@ -657,15 +657,30 @@ impl Simulation {
         &self.natural_frequencies
     }
 
-    /// The state. With a reduction its q, q̇, q̈ = T (η, η̇, η̈) are formed on the first
-    /// call after a change (O(n r)); the steps themselves never touch n-vectors.
+    /// The state in model order. The solver keeps it in its own order (full model) or in
+    /// reduced coordinates, q = T η (with a reduction): the model-order q, q̇, q̈ are formed
+    /// on the first call after a change (O(n), O(n r)); the steps never permute.
     pub fn state(&self) -> &SimState {
-        match &self.reduced {
-            None => &self.state,
-            Some(red) => self
-                .physical
-                .get_or_init(|| red.physical(&self.state, &self.perm)),
-        }
+        self.physical.get_or_init(|| match &self.reduced {
+            None => {
+                let st = &self.state;
+                let model = |v: &[f64]| {
+                    let mut out = vec![0.0; v.len()];
+                    for (&m, &x) in self.perm.iter().zip(v) {
+                        out[m] = x;
+                    }
+                    out
+                };
+                SimState {
+                    q: model(&st.q),
+                    qd: model(&st.qd),
+                    qdd: model(&st.qdd),
+                    modal: vec![],
+                    ..*st
+                }
+            }
+            Some(red) => red.physical(&self.state, &self.perm),
+        })
     }
 
     /// The state for a change (drops the derived physical state).
@@ -725,6 +740,10 @@ impl Simulation {
             state.q.clear();
             state.qd.clear();
             state.qdd.clear();
+        } else {
+            state.q = permute(&state.q, &self.perm);
+            state.qd = permute(&state.qd, &self.perm);
+            state.qdd = permute(&state.qdd, &self.perm);
         }
         *self.state_mut() = state;
         Ok(())
@@ -771,7 +790,7 @@ impl Simulation {
         for k in 0..steps {
             self.step(h)?;
             if k + 1 == steps {
-                self.state.time = t_end;
+                self.state_mut().time = t_end;
             }
         }
         Ok(())
@@ -802,9 +821,12 @@ impl Simulation {
             self.reduced = Some(red);
             result?;
         } else {
-            self.full_step(&nc, angle, &next, time, step_no)?;
+            let result = self.full_step(&nc, angle, &next, time, step_no);
+            // The dense reference reads the model-order state: drop what it derived.
+            self.physical.take();
+            result?;
         }
-        let st = &mut self.state;
+        let st = self.state_mut();
         st.time = time;
         st.driver_angle = angle;
         st.inputs = next;
@@ -812,7 +834,8 @@ impl Simulation {
         Ok(())
     }
 
-    /// One step of the full model: q, q̇, q̈ updated or, on failure, left as they were.
+    /// One step of the full model (state in solver order): q, q̇, q̈ updated or, on
+    /// failure, left as they were.
     fn full_step(
         &mut self,
         nc: &NewmarkConstants,
@@ -822,30 +845,30 @@ impl Simulation {
         step_no: u64,
     ) -> Result<(), StepError> {
         match self.options.solver {
+            // The new state lands in (work.qt, work.vt, work.rhs).
             SolverKind::Fast => self.fast_increment(nc, angle, next)?,
             SolverKind::DenseReference => {
                 let dq = self.dense_increment(nc, angle, next)?;
-                self.work.dq.copy_from_slice(&dq);
+                let st = self.state().clone();
+                let w = &mut self.work;
+                w.q.copy_from_slice(&st.q);
+                w.qd.copy_from_slice(&st.qd);
+                w.qdd.copy_from_slice(&st.qdd);
+                nc.update(&mut w.q, &mut w.qd, &mut w.qdd, &dq);
+                for (k, &m) in self.perm.iter().enumerate() {
+                    w.qt[k] = w.q[m];
+                    w.vt[k] = w.qd[m];
+                    w.rhs[k] = w.qdd[m];
+                }
             }
         }
-        let st = &self.state;
         let w = &mut self.work;
-        w.q.copy_from_slice(&st.q);
-        w.qd.copy_from_slice(&st.qd);
-        w.qdd.copy_from_slice(&st.qdd);
-        nc.update(&mut w.q, &mut w.qd, &mut w.qdd, &w.dq);
-        check_divergence(
-            &w.q,
-            &w.qd,
-            &w.qdd,
-            self.options.divergence_limit,
-            time,
-            step_no,
-        )?;
+        let limit = self.options.divergence_limit;
+        check_divergence(&w.qt, &w.vt, &w.rhs, &self.perm, limit, time, step_no)?;
         let st = &mut self.state;
-        std::mem::swap(&mut st.q, &mut w.q);
-        std::mem::swap(&mut st.qd, &mut w.qd);
-        std::mem::swap(&mut st.qdd, &mut w.qdd);
+        std::mem::swap(&mut st.q, &mut w.qt);
+        std::mem::swap(&mut st.qd, &mut w.vt);
+        std::mem::swap(&mut st.qdd, &mut w.rhs);
         Ok(())
     }
 
@@ -865,7 +888,7 @@ impl Simulation {
             .map_or(0.0, |m| m.mesh_phase(angle))
     }
 
-    /// Fast path: the step's increment Δq in model order, into `work.dq`.
+    /// Fast path: the next q, q̇, q̈ (solver order) into `work.qt`, `work.vt`, `work.rhs`.
     fn fast_increment(
         &mut self,
         nc: &NewmarkConstants,
@@ -880,14 +903,15 @@ impl Simulation {
         let st = &self.state;
         let w = &mut self.work;
         let rhs = &mut w.rhs;
-        for (((qt, vt), f), &m) in
+        for ((((qt, vt), f), (&q, &qd)), &qdd) in
             w.qt.iter_mut()
                 .zip(w.vt.iter_mut())
                 .zip(rhs.iter_mut())
-                .zip(&self.perm)
+                .zip(st.q.iter().zip(&st.qd))
+                .zip(&st.qdd)
         {
-            *qt = st.q[m] + dt * st.qd[m] + c_q * st.qdd[m];
-            *vt = st.qd[m] + c_v * st.qdd[m];
+            *qt = q + dt * qd + c_q * qdd;
+            *vt = qd + c_v * qdd;
             *f = 0.0;
         }
         rhs[self.iperm[self.drive_dof]] += next.torque;
@@ -904,7 +928,7 @@ impl Simulation {
             (d, dv)
         });
         for (e, idx) in w.ecc_state.iter_mut().zip(&self.ecc_idx) {
-            *e = [w.qt[idx[3]], w.vt[idx[3]], st.q[self.perm[idx[3]]]];
+            *e = [w.qt[idx[3]], w.vt[idx[3]], st.q[idx[3]]];
         }
         let ctx = VaryingContext {
             mesh,
@@ -945,11 +969,11 @@ impl Simulation {
                 c: &w.x,
             });
         }
-        // Δq = Δt q̇ + Δt²(½ − β) q̈ + βΔt² q̈_{n+1}, back in model order.
-        let st = &self.state;
+        // q_{n+1} = q̃ + βΔt² q̈_{n+1}, q̇_{n+1} = ṽ + γΔt q̈_{n+1}, in place.
         let w = &mut self.work;
-        for (&acc, &m) in w.rhs.iter().zip(&self.perm) {
-            w.dq[m] = dt * st.qd[m] + c_q * st.qdd[m] + bdt2 * acc;
+        for ((q, v), &acc) in w.qt.iter_mut().zip(w.vt.iter_mut()).zip(&w.rhs) {
+            *q += bdt2 * acc;
+            *v += gdt * acc;
         }
         Ok(())
     }
@@ -1096,7 +1120,7 @@ impl Simulation {
         angle: f64,
         next: &Inputs,
     ) -> Result<Vec<f64>, StepError> {
-        let st = &self.state;
+        let st = self.state();
         let sys = self.dense_system(angle, next, &st.q);
         newmark_dense(&sys, nc, &st.q, &st.qd, &st.qdd)
             .map_err(|_| StepError::Singular { time: st.time })
@@ -1226,6 +1250,11 @@ fn solver_order(spec: &RotorSpec) -> (Vec<usize>, Vec<usize>) {
     (perm, sizes)
 }
 
+/// v in solver order from v in model order: out[k] = v[perm[k]].
+fn permute(v: &[f64], perm: &[usize]) -> Vec<f64> {
+    perm.iter().map(|&m| v[m]).collect()
+}
+
 struct DenseSystem {
     m: Mat<f64>,
     c: Mat<f64>,
@@ -1251,18 +1280,26 @@ fn newmark_dense(
     solve_dense(kbar, rhs)
 }
 
-/// A displacement beyond `limit` or a non-finite value is divergence.
+/// A displacement beyond `limit` or a non-finite value is divergence (vectors in solver
+/// order, `perm` names the model DOF).
 fn check_divergence(
     q: &[f64],
     qd: &[f64],
     qdd: &[f64],
+    perm: &[usize],
     limit: f64,
     time: f64,
     step: u64,
 ) -> Result<(), StepError> {
+    // One pass on the common path: |x| ≤ limit fails for NaN as well.
+    let ok = q.iter().all(|v| v.abs() <= limit) && qd.iter().chain(qdd).all(|v| v.is_finite());
+    if ok {
+        return Ok(());
+    }
     if let Some((i, v)) = q
         .iter()
         .enumerate()
+        .map(|(k, &v)| (perm[k], v))
         .find(|(_, v)| !v.is_finite() || v.abs() > limit)
     {
         return Err(StepError::Diverged {
