@@ -88,7 +88,7 @@ fn main() {
         "setup f",
         "setup r"
     );
-    for n in [8usize, 16, 32, 64, 128] {
+    for n in [8usize, 16, 32, 64, 72, 128] {
         let spec = RotorSpec::from_stage(&StageParams {
             shaft_elements: n,
             ..StageParams::paper()

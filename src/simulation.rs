@@ -218,6 +218,9 @@ struct FastCache {
     c_eff: BlockBand,
     /// Z = M*0⁻¹ B, column-major n × r (solver order).
     z: Vec<f64>,
+    /// Rows [lo, hi) outside which column j of Z is exactly zero: an eccentric column only
+    /// reaches its own shaft's lateral or torsional chain (the chains are solved apart).
+    z_rows: Vec<(usize, usize)>,
     /// BᵀZ, r × r column-major.
     btz: Vec<f64>,
 }
@@ -963,11 +966,13 @@ impl Simulation {
                     time: self.state.time,
                 });
             }
-            pulp::Arch::new().dispatch(crate::kernels::SubMatVec {
-                y: &mut w.rhs,
-                m: &cache.z,
-                c: &w.x,
-            });
+            let n = w.rhs.len();
+            for ((j, &(lo, hi)), &xj) in cache.z_rows.iter().enumerate().zip(&w.x) {
+                let zj = &cache.z[j * n + lo..j * n + hi];
+                for (q, z) in w.rhs[lo..hi].iter_mut().zip(zj) {
+                    *q -= z * xj;
+                }
+            }
         }
         // q_{n+1} = q̃ + βΔt² q̈_{n+1}, q̇_{n+1} = ṽ + γΔt q̈_{n+1}, in place.
         let w = &mut self.work;
@@ -1061,6 +1066,14 @@ impl Simulation {
             self.basis_transpose_times(&z[j * n..(j + 1) * n]);
             btz[j * r..(j + 1) * r].copy_from_slice(&self.work.bty);
         }
+        let z_rows = (0..r)
+            .map(|j| {
+                let col = &z[j * n..(j + 1) * n];
+                let lo = col.iter().position(|&v| v != 0.0).unwrap_or(0);
+                let hi = col.iter().rposition(|&v| v != 0.0).map_or(0, |i| i + 1);
+                (lo, hi.max(lo))
+            })
+            .collect();
         self.factorizations += 1;
         if self.caches.len() == 2 {
             self.caches.remove(0);
@@ -1070,6 +1083,7 @@ impl Simulation {
             omega,
             lu,
             c_eff,
+            z_rows,
             z,
             btz,
         });
