@@ -1,6 +1,18 @@
-//! Dense vector kernels shared by the solvers, compiled for the widest SIMD the CPU offers
-//! (AVX2 + FMA, AVX-512 where pulp enables it) and chosen at run time by pulp's safe
-//! dispatch, so the library still runs on baseline x86-64.
+//! Dense vector kernels shared by the solvers. [`SubMatVec`] is compiled for the widest
+//! SIMD the CPU offers (AVX2 + FMA) and chosen at run time by pulp's safe dispatch, so the
+//! library still runs on baseline x86-64.
+
+/// aᵀb.
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// a += c·b.
+pub fn axpy(a: &mut [f64], b: &[f64], c: f64) {
+    for (x, y) in a.iter_mut().zip(b) {
+        *x += c * y;
+    }
+}
 
 /// y −= M c for a column-major M with y.len() rows and c.len() columns (zero coefficients
 /// skipped). Run with `pulp::Arch::new().dispatch(SubMatVec { .. })`.

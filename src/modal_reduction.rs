@@ -23,6 +23,7 @@ use nalgebra::{DMatrix, SymmetricEigen};
 
 use crate::banded::{BlockBand, BlockBandLu};
 use crate::error::AnalysisError;
+use crate::kernels::{axpy, dot};
 
 /// Shift σ of the factorized operator K_ref − σ M0 [rad²/s²]: −(2π · 1 Hz)², so that rigid
 /// modes (e.g. a free torsion) do not make it singular.
@@ -355,16 +356,5 @@ impl SplitMix64 {
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^= z >> 31;
         (z >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    }
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
-/// a += c·b.
-fn axpy(a: &mut [f64], b: &[f64], c: f64) {
-    for (x, y) in a.iter_mut().zip(b) {
-        *x += c * y;
     }
 }

@@ -20,7 +20,7 @@ use super::{
 use crate::banded::BlockBand;
 use crate::eccentric_mass::UnbalanceModel;
 use crate::error::AnalysisError;
-use crate::kernels::SubMatVec;
+use crate::kernels::{SubMatVec, axpy, dot};
 use crate::modal::complex_modes;
 use crate::modal_reduction::ReductionBasis;
 use crate::newmark::NewmarkConstants;
@@ -568,16 +568,5 @@ impl Reduced {
             w.dq[i] = dt * etad[i] + c_q * etadd[i] + bdt2 * w.y[i];
         }
         Ok(())
-    }
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
-/// a += c·b.
-fn axpy(a: &mut [f64], b: &[f64], c: f64) {
-    for (x, y) in a.iter_mut().zip(b) {
-        *x += c * y;
     }
 }
