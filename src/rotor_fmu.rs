@@ -681,7 +681,7 @@ const STATE_VERSION: u32 = 2;
 /// Header: tag, version, DOF count n (u64), reduced coordinates r (u64); then 8 scalars;
 /// then q, q̇, q̈ (n each) and η, η̇, η̈ (r each).
 const STATE_HEADER: usize = 4 + 4 + 8 + 8;
-const STATE_SCALARS: usize = 8;
+const STATE_SCALARS: usize = 9;
 
 /// Size in bytes of the encoded state of an `n`-DOF model with `r` reduced coordinates.
 pub fn encoded_state_len(n: usize, r: usize) -> usize {
@@ -689,7 +689,7 @@ pub fn encoded_state_len(n: usize, r: usize) -> usize {
 }
 
 /// Appends `state` in the FMU's binary form: `"HGRS"`, version u32 = 2, n u64, r u64, then
-/// f64 time, driver_angle, last_step, torque, speed, torque_rate, speed_rate, u64 steps,
+/// f64 time, driver_angle, last_step, torque, speed, torque_rate, speed_rate, u64 steps, f64 gyro_speed,
 /// then q, q̇, q̈ (n f64 each) and the reduced η, η̇, η̈ (r each, r = 0 without a modal
 /// reduction); all little endian, every float by its bits (exact).
 pub fn encode_state(state: &SimState, out: &mut Vec<u8>) {
@@ -704,6 +704,7 @@ pub fn encode_state(state: &SimState, out: &mut Vec<u8>) {
         steps,
         last_step,
         modal,
+        gyro_speed,
     } = state;
     let n = q.len();
     let r = modal.len() / 3;
@@ -724,6 +725,7 @@ pub fn encode_state(state: &SimState, out: &mut Vec<u8>) {
         out.extend_from_slice(&x.to_le_bytes());
     }
     out.extend_from_slice(&steps.to_le_bytes());
+    out.extend_from_slice(&gyro_speed.to_le_bytes());
     for v in [q, qd, qdd, modal] {
         for x in v {
             out.extend_from_slice(&x.to_le_bytes());
@@ -771,7 +773,8 @@ pub fn decode_state(bytes: &[u8], n: usize, r: usize) -> Result<SimState, String
         ));
     }
     let f = |k: usize| f64::from_le_bytes(word(STATE_HEADER + 8 * k));
-    if let Some(k) = (0..STATE_SCALARS - 1).find(|&k| !f(k).is_finite()) {
+    // Scalar 7 is the u64 step count.
+    if let Some(k) = (0..STATE_SCALARS).find(|&k| k != 7 && !f(k).is_finite()) {
         return Err(format!("rotor state: scalar {k} is not finite"));
     }
     let vec = |first: usize| -> Vec<f64> { (0..n).map(|i| f(first + i)).collect() };
@@ -790,6 +793,7 @@ pub fn decode_state(bytes: &[u8], n: usize, r: usize) -> Result<SimState, String
         qd: vec(STATE_SCALARS + n),
         qdd: vec(STATE_SCALARS + 2 * n),
         modal: (0..3 * r).map(|i| f(STATE_SCALARS + 3 * n + i)).collect(),
+        gyro_speed: f(8),
     })
 }
 

@@ -137,6 +137,11 @@ pub struct SimState {
     /// derived from them); empty for the full model.
     #[serde(default)]
     pub modal: Vec<f64>,
+    /// Speed Ω_c [rad/s] at which the fast path's effective matrix is factorized; it is
+    /// kept while the speed stays within 2 % of it (the difference is iterated out), and
+    /// is part of the state so that a restored state continues bit-identically.
+    #[serde(default)]
+    pub gyro_speed: f64,
 }
 
 /// A failed step: the state before it is kept.
@@ -175,6 +180,24 @@ pub enum SetupError {
 /// the dense analysis to its own round-off, ≈ 1e-8 at the lowest mode).
 const DENSE_MODAL_DOF: usize = 780;
 const RITZ_FREQUENCY_MODES: usize = 60;
+
+/// A factorization made at speed Ω_c serves speeds within this fraction of max(|Ω_c|,
+/// [`GYRO_FLOOR`]); the difference (Ω − Ω_c)·G q̇_{n+1} is then iterated out exactly
+/// (see `fast_increment`), so a speed ramp does not refactor every step.
+const GYRO_BAND: f64 = 0.02;
+const GYRO_FLOOR: f64 = 100.0;
+/// Fixed-point iterations allowed before the step is redone with a factorization at Ω.
+const GYRO_ITERATIONS: usize = 8;
+
+/// The factorization speed for a step at Ω: the state's Ω_c while Ω stays within
+/// [`GYRO_BAND`] of it, else Ω itself.
+fn gyro_reference(omega_c: f64, omega: f64) -> f64 {
+    if (omega - omega_c).abs() <= GYRO_BAND * omega_c.abs().max(GYRO_FLOOR) {
+        omega_c
+    } else {
+        omega
+    }
+}
 
 /// An unbalance on a gear node.
 #[derive(Debug, Clone, Copy)]
@@ -242,6 +265,12 @@ struct Work {
     /// Per unbalance: (θ̃x, ṽθx, θx now) in, the load on (x, y, z, θx) out.
     ecc_state: Vec<[f64; 3]>,
     ecc_loads: Vec<[f64; 4]>,
+    /// The load at the factorization's speed and the next iterate of the gyroscopic
+    /// correction (solver order).
+    f0: Vec<f64>,
+    next: Vec<f64>,
+    /// The factorization speed Ω_c the last step used.
+    gyro_speed: f64,
 }
 
 /// Outputs at the current state.
@@ -559,6 +588,7 @@ impl Simulation {
                 steps: 0,
                 last_step: 0.0,
                 modal: vec![0.0; modal_n],
+                gyro_speed: speed,
             },
             caches: Vec::new(),
             factorizations: 0,
@@ -575,6 +605,9 @@ impl Simulation {
                 x: vec![0.0; rank],
                 ecc_state: vec![[0.0; 3]; unbalances.len()],
                 ecc_loads: vec![[0.0; 4]; unbalances.len()],
+                f0: vec![0.0; n],
+                next: vec![0.0; n],
+                gyro_speed: speed,
             },
             unbalances,
             reduced,
@@ -711,6 +744,7 @@ impl Simulation {
         let n = self.model.dof_count();
         let finite = state.time.is_finite()
             && state.driver_angle.is_finite()
+            && state.gyro_speed.is_finite()
             && state
                 .q
                 .iter()
@@ -816,20 +850,24 @@ impl Simulation {
         let nc = NewmarkConstants::new(h, self.options.newmark);
         let time = st.time + h;
         let step_no = st.steps + 1;
-        if let Some(mut red) = self.reduced.take() {
+        let gyro_speed = if let Some(mut red) = self.reduced.take() {
             let result = red.advance(self, &nc, angle, &next, time, step_no);
             if result.is_ok() {
                 red.swap_state(&mut self.state.modal);
             }
+            let used = red.gyro_speed();
             self.reduced = Some(red);
             result?;
+            used
         } else {
             let result = self.full_step(&nc, angle, &next, time, step_no);
             // The dense reference reads the model-order state: drop what it derived.
             self.physical.take();
             result?;
-        }
+            self.work.gyro_speed
+        };
         let st = self.state_mut();
+        st.gyro_speed = gyro_speed;
         st.time = time;
         st.driver_angle = angle;
         st.inputs = next;
@@ -892,13 +930,32 @@ impl Simulation {
     }
 
     /// Fast path: the next q, q̇, q̈ (solver order) into `work.qt`, `work.vt`, `work.rhs`.
+    ///
+    /// With a factorization at Ω_c ≠ Ω (a speed ramp), the step solves
+    /// M*(t) q̈ = f(Ω_c) − ΔΩ·G (ṽ + γΔt q̈), ΔΩ = Ω − Ω_c, by the fixed point
+    /// q̈_{k+1} = M*(t)⁻¹ (f(Ω_c) − ΔΩ G ṽ − γΔt ΔΩ G q̈_k), contracting by
+    /// ≈ γΔt|ΔΩ|·‖M⁻¹G‖ ≪ 1, until the iterates agree to 1e-14; if they do not within
+    /// [`GYRO_ITERATIONS`], the step is redone with a factorization at Ω.
     fn fast_increment(
         &mut self,
         nc: &NewmarkConstants,
         angle: f64,
         next: &Inputs,
     ) -> Result<(), StepError> {
-        let ci = self.cache_index(nc, next.speed, self.state.time)?;
+        let omega_c = gyro_reference(self.state.gyro_speed, next.speed);
+        self.fast_increment_at(nc, angle, next, omega_c)
+    }
+
+    fn fast_increment_at(
+        &mut self,
+        nc: &NewmarkConstants,
+        angle: f64,
+        next: &Inputs,
+        omega_c: f64,
+    ) -> Result<(), StepError> {
+        self.work.gyro_speed = omega_c;
+        let exact = omega_c == next.speed;
+        let ci = self.cache_index(nc, omega_c, self.state.time)?;
         let r = self.rank;
         let (dt, gamma, beta) = (nc.dt, self.options.newmark.gamma, self.options.newmark.beta);
         let (c_q, c_v) = (dt * dt * (0.5 - beta), dt * (1.0 - gamma));
@@ -953,27 +1010,44 @@ impl Simulation {
                 rhs[idx[i]] += l[i];
             }
         }
-        // y0 = M*0⁻¹ f; q̈ = y0 − Z (I + S BᵀZ)⁻¹ S Bᵀ y0.
-        cache.lu.solve_in_place(rhs);
-        if r > 0 {
-            self.basis_transpose_times_rhs();
-            let w = &mut self.work;
-            let cache = &self.caches[ci];
-            let col0 = usize::from(self.model.mesh.is_some());
-            let pair = (&mut w.cap[..], &mut w.x[..]);
-            if !woodbury_coefficients(&w.s, &cache.btz, &w.bty, pair, r, col0) {
-                return Err(StepError::Singular {
-                    time: self.state.time,
-                });
-            }
-            let n = w.rhs.len();
-            for ((j, &(lo, hi)), &xj) in cache.z_rows.iter().enumerate().zip(&w.x) {
-                let zj = &cache.z[j * n + lo..j * n + hi];
-                for (q, z) in w.rhs[lo..hi].iter_mut().zip(zj) {
-                    *q -= z * xj;
+        let d_omega = next.speed - cache.omega;
+        if d_omega != 0.0 {
+            self.g.mul_add(-d_omega, &w.vt, rhs);
+            w.f0.copy_from_slice(rhs);
+        }
+        let mut acc = std::mem::take(&mut self.work.rhs);
+        self.apply_inverse(ci, &mut acc)?;
+        if d_omega != 0.0 {
+            let mut converged = false;
+            let mut trial = std::mem::take(&mut self.work.next);
+            for _ in 0..GYRO_ITERATIONS {
+                trial.copy_from_slice(&self.work.f0);
+                self.g.mul_add(-gdt * d_omega, &acc, &mut trial);
+                self.apply_inverse(ci, &mut trial)?;
+                let (mut diff, mut size) = (0.0f64, 0.0f64);
+                for (a, b) in acc.iter().zip(&trial) {
+                    diff = diff.max((a - b).abs());
+                    size = size.max(b.abs());
+                }
+                std::mem::swap(&mut acc, &mut trial);
+                if diff <= 1e-14 * size {
+                    converged = true;
+                    break;
                 }
             }
+            self.work.next = trial;
+            if !converged {
+                self.work.rhs = acc;
+                return if exact {
+                    Err(StepError::Singular {
+                        time: self.state.time,
+                    })
+                } else {
+                    self.fast_increment_at(nc, angle, next, next.speed)
+                };
+            }
         }
+        self.work.rhs = acc;
         // q_{n+1} = q̃ + βΔt² q̈_{n+1}, q̇_{n+1} = ṽ + γΔt q̈_{n+1}, in place.
         let w = &mut self.work;
         for ((q, v), &acc) in w.qt.iter_mut().zip(w.vt.iter_mut()).zip(&w.rhs) {
@@ -983,11 +1057,32 @@ impl Simulation {
         Ok(())
     }
 
-    /// bty = Bᵀ·(work.rhs).
-    fn basis_transpose_times_rhs(&mut self) {
-        let rhs = std::mem::take(&mut self.work.rhs);
-        self.basis_transpose_times(&rhs);
-        self.work.rhs = rhs;
+    /// v ← M*(t)⁻¹ v: the banded solve with factorization `ci`, then the Woodbury
+    /// correction q̈ = y0 − Z (I + S BᵀZ)⁻¹ S Bᵀ y0 with the step's S (in `work.s`).
+    fn apply_inverse(&mut self, ci: usize, v: &mut [f64]) -> Result<(), StepError> {
+        self.caches[ci].lu.solve_in_place(v);
+        let r = self.rank;
+        if r == 0 {
+            return Ok(());
+        }
+        self.basis_transpose_times(v);
+        let w = &mut self.work;
+        let cache = &self.caches[ci];
+        let col0 = usize::from(self.model.mesh.is_some());
+        let pair = (&mut w.cap[..], &mut w.x[..]);
+        if !woodbury_coefficients(&w.s, &cache.btz, &w.bty, pair, r, col0) {
+            return Err(StepError::Singular {
+                time: self.state.time,
+            });
+        }
+        let n = v.len();
+        for ((j, &(lo, hi)), &xj) in cache.z_rows.iter().enumerate().zip(&w.x) {
+            let zj = &cache.z[j * n + lo..j * n + hi];
+            for (q, z) in v[lo..hi].iter_mut().zip(zj) {
+                *q -= z * xj;
+            }
+        }
+        Ok(())
     }
 
     /// bty = Bᵀ y (solver order; B = [v, e_y, e_z, e_θx of each dynamic unbalance]).
@@ -1034,7 +1129,7 @@ impl Simulation {
         b
     }
 
-    /// Index of the factorization for (Δt, Ω), computing it if needed (keeps two).
+    /// Index of the factorization for (Δt, Ω_c), computing it if needed (keeps two).
     fn cache_index(
         &mut self,
         nc: &NewmarkConstants,

@@ -130,8 +130,8 @@ fn a_basis_spanning_everything_reproduces_the_full_model() {
 
 #[test]
 fn reduced_fast_step_equals_its_dense_reference() {
-    // Torque ripple and a speed ramp: every time-varying term and a refactorization
-    // per step; the Woodbury update must equal the re-formed reduced system.
+    // Torque ripple and a speed ramp: every time-varying term, and the speed differing
+    // from the factorization's; the Woodbury update must equal the re-formed reduced system.
     let spec = RotorSpec::paper();
     let mut fast = sim(&spec, 20, SolverKind::Fast);
     let mut dense = sim(&spec, 20, SolverKind::DenseReference);
@@ -157,10 +157,9 @@ fn reduced_fast_step_equals_its_dense_reference() {
         let err = max_abs(part.map(|i| a[i] - b[i]));
         assert!(err < 1e-9 * scale, "{name}: {err:e} of {scale:e}");
     }
-    assert!(
-        fast.factorizations() >= 400,
-        "the speed ramp refactorizes every step"
-    );
+    // A ramp within 2 % of the factorization's speed reuses it (the gyroscopic difference
+    // is iterated out), yet the result equals the re-formed system.
+    assert!(fast.factorizations() <= 2, "{}", fast.factorizations());
 }
 
 #[test]

@@ -450,6 +450,68 @@ fn state_round_trip_continues_bit_identically() {
 }
 
 #[test]
+fn a_speed_ramp_reuses_the_factorization_and_equals_the_dense_reference() {
+    // 20,000 rpm/s down from 10,000 rpm with the input derivative: the speed changes
+    // every internal step, by 7 % over the run. The fast path keeps a factorization while
+    // the speed stays within 2 % of it and iterates the gyroscopic difference out.
+    let run = |solver| {
+        let options = SimulationOptions {
+            solver,
+            ..SimulationOptions::default()
+        };
+        let mut s = sim(&RotorSpec::paper(), options, 126.0, 10_000.0);
+        let dt = s.dt();
+        s.set_inputs(Inputs {
+            torque: 126.0,
+            speed: 10_000.0 * RPM,
+            torque_rate: 0.0,
+            speed_rate: -20_000.0 * RPM,
+        })
+        .unwrap();
+        s.advance_to(2000.0 * dt).unwrap();
+        (s.state().clone(), s.factorizations())
+    };
+    let (fast, refactors) = run(SolverKind::Fast);
+    let (dense, _) = run(SolverKind::DenseReference);
+    assert!((2..=6).contains(&refactors), "{refactors} factorizations");
+    // The factorization speed is part of the state: a fresh simulation restored half way
+    // continues bit-identically.
+    let mut a = sim(
+        &RotorSpec::paper(),
+        SimulationOptions::default(),
+        126.0,
+        10_000.0,
+    );
+    let dt = a.dt();
+    let mut ramp = a.state().inputs;
+    ramp.speed_rate = -20_000.0 * RPM;
+    a.set_inputs(ramp).unwrap();
+    a.advance_to(1000.0 * dt).unwrap();
+    let half = a.state().clone();
+    assert_ne!(
+        half.gyro_speed, half.inputs.speed,
+        "a factorization is being reused"
+    );
+    a.advance_to(2000.0 * dt).unwrap();
+    let mut b = sim(
+        &RotorSpec::paper(),
+        SimulationOptions::default(),
+        126.0,
+        10_000.0,
+    );
+    b.restore(half).unwrap();
+    b.advance_to(2000.0 * dt).unwrap();
+    assert_eq!(a.state(), b.state());
+    for (name, a, b) in [("q", &fast.q, &dense.q), ("q̇", &fast.qd, &dense.qd)] {
+        let err = a
+            .iter()
+            .zip(b)
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+        assert!(err < 1e-10 * max_abs(b), "{name}: {err:e}");
+    }
+}
+
+#[test]
 fn refactorization_only_when_step_or_speed_changes() {
     let mut s = sim(
         &RotorSpec::paper(),

@@ -14,8 +14,8 @@ use faer::Mat;
 use nalgebra::DMatrix;
 
 use super::{
-    DenseSystem, Inputs, SimState, Simulation, SolverKind, StepError, VaryingContext,
-    newmark_dense, varying_terms, woodbury_coefficients,
+    DenseSystem, GYRO_ITERATIONS, Inputs, SimState, Simulation, SolverKind, StepError,
+    VaryingContext, gyro_reference, newmark_dense, varying_terms, woodbury_coefficients,
 };
 use crate::banded::BlockBand;
 use crate::eccentric_mass::UnbalanceModel;
@@ -47,6 +47,8 @@ pub(super) struct Reduced {
     tmax: f64,
     caches: Vec<Cache>,
     factorizations: u64,
+    /// The factorization speed Ω_c the last step used.
+    gyro_speed: f64,
     work: Work,
 }
 
@@ -58,6 +60,8 @@ struct Cache {
     abz: Vec<f64>,
     /// P times the Woodbury basis (Z), r × rank.
     zw: Vec<f64>,
+    /// P G̃ (r × r), for speeds other than `omega`.
+    pg: Vec<f64>,
     /// BᵀZ of the Woodbury basis, column-major.
     btz: Vec<f64>,
 }
@@ -72,6 +76,10 @@ struct Work {
     next: Vec<f64>,
     /// Coefficients [η̃, ṽ, −g] of [A | B | P·loads] (g: scalar load on each load vector).
     coef: Vec<f64>,
+    /// Gyroscopic correction: scaled coefficients, the uncorrected η̈ and an iterate.
+    scaled: Vec<f64>,
+    acc0: Vec<f64>,
+    trial: Vec<f64>,
     s: Vec<f64>,
     cap: Vec<f64>,
     bty: Vec<f64>,
@@ -181,6 +189,9 @@ impl Reduced {
                 dq: vec![0.0; r],
                 next: vec![0.0; 3 * r],
                 coef: vec![0.0; 2 * r + n_loads],
+                scaled: vec![0.0; r],
+                acc0: vec![0.0; r],
+                trial: vec![0.0; r],
                 s: vec![0.0; rank * rank],
                 cap: vec![0.0; rank * rank],
                 bty: vec![0.0; rank],
@@ -201,6 +212,7 @@ impl Reduced {
             tmax,
             caches: Vec::new(),
             factorizations: 0,
+            gyro_speed: 0.0,
         }
     }
 
@@ -215,6 +227,11 @@ impl Reduced {
 
     pub(super) fn factorizations(&self) -> u64 {
         self.factorizations
+    }
+
+    /// The factorization speed Ω_c the last step used.
+    pub(super) fn gyro_speed(&self) -> f64 {
+        self.gyro_speed
     }
 
     fn load(&self, l: usize) -> &[f64] {
@@ -373,6 +390,10 @@ impl Reduced {
             .ok_or(StepError::Singular { time })?;
         let a = &p * kr;
         let b = &p * ceff;
+        let pg: Vec<f64> = (&p * DMatrix::from_column_slice(r, r, &self.g))
+            .iter()
+            .copied()
+            .collect();
         let loads = DMatrix::from_column_slice(r, self.n_loads, &self.loads);
         let zl = &p * loads;
         let mut abz = Vec::with_capacity(r * (2 * r + self.n_loads));
@@ -402,6 +423,7 @@ impl Reduced {
             omega,
             abz,
             zw,
+            pg,
             btz,
         });
         Ok(self.caches.len() - 1)
@@ -468,12 +490,39 @@ impl Reduced {
         Ok(())
     }
 
+    /// y ← W(y) = y − Z (I + S BᵀZ)⁻¹ S Bᵀ y with the step's S (in `work.s`).
+    fn woodbury(&mut self, ci: usize, y: &mut [f64], time: f64) -> Result<(), StepError> {
+        let rank = self.wb.len();
+        if rank == 0 {
+            return Ok(());
+        }
+        let r = self.r;
+        let w = &mut self.work;
+        for (k, &ck) in self.wb.iter().enumerate() {
+            w.bty[k] = dot(&self.loads[ck * r..(ck + 1) * r], y);
+        }
+        let col0 = usize::from(self.mesh_col.is_some());
+        let cache = &self.caches[ci];
+        let pair = (&mut w.cap[..], &mut w.x[..]);
+        if !woodbury_coefficients(&w.s, &cache.btz, &w.bty, pair, rank, col0) {
+            return Err(StepError::Singular { time });
+        }
+        pulp::Arch::new().dispatch(SubMatVec {
+            y,
+            m: &cache.zw,
+            c: &w.x,
+        });
+        Ok(())
+    }
+
     /// Swap the computed next state in.
     pub(super) fn swap_state(&mut self, modal: &mut Vec<f64>) {
         std::mem::swap(modal, &mut self.work.next);
     }
 
-    /// The reduced fast step's increment Δη into `work.dq`.
+    /// The reduced fast step's increment Δη into `work.dq`. A speed Ω other than the
+    /// factorization's Ω_c is handled as in the full path (`Simulation::fast_increment`):
+    /// η̈ = W(y0 − ΔΩ PG̃ (ṽ + γΔt η̈)) by fixed-point iteration, W the Woodbury correction.
     fn fast_increment(
         &mut self,
         sim: &Simulation,
@@ -481,8 +530,22 @@ impl Reduced {
         angle: f64,
         next: &Inputs,
     ) -> Result<(), StepError> {
+        let omega_c = gyro_reference(sim.state.gyro_speed, next.speed);
+        self.fast_increment_at(sim, nc, angle, next, omega_c)
+    }
+
+    fn fast_increment_at(
+        &mut self,
+        sim: &Simulation,
+        nc: &NewmarkConstants,
+        angle: f64,
+        next: &Inputs,
+        omega_c: f64,
+    ) -> Result<(), StepError> {
+        self.gyro_speed = omega_c;
+        let exact = omega_c == next.speed;
         let (gamma, beta) = (sim.options.newmark.gamma, sim.options.newmark.beta);
-        let ci = self.cache_index(nc, next.speed, (gamma, beta), sim.state.time)?;
+        let ci = self.cache_index(nc, omega_c, (gamma, beta), sim.state.time)?;
         let r = self.r;
         let dt = nc.dt;
         let (c_q, c_v) = (dt * dt * (0.5 - beta), dt * (1.0 - gamma));
@@ -546,24 +609,63 @@ impl Reduced {
             m: &cache.abz,
             c: &w.coef,
         });
-        // Woodbury: η̈ = y0 − Z (I + S BᵀZ)⁻¹ S Bᵀ y0.
-        if rank > 0 {
-            for (k, &ck) in self.wb.iter().enumerate() {
-                w.bty[k] = dot(load(ck), &w.y);
-            }
-            let col0 = usize::from(self.mesh_col.is_some());
-            let pair = (&mut w.cap[..], &mut w.x[..]);
-            if !woodbury_coefficients(&w.s, &cache.btz, &w.bty, pair, rank, col0) {
-                return Err(StepError::Singular {
-                    time: sim.state.time,
-                });
+        let d_omega = next.speed - cache.omega;
+        if d_omega != 0.0 {
+            for (c, v) in w.scaled.iter_mut().zip(&w.vt) {
+                *c = d_omega * v;
             }
             arch.dispatch(SubMatVec {
                 y: &mut w.y,
-                m: &cache.zw,
-                c: &w.x,
+                m: &cache.pg,
+                c: &w.scaled,
             });
         }
+        let mut y = std::mem::take(&mut self.work.y);
+        self.woodbury(ci, &mut y, sim.state.time)?;
+        if d_omega != 0.0 {
+            // η̈_{k+1} = η̈⁰ − γΔtΔΩ W(PG̃ η̈_k) (W is linear).
+            let mut converged = false;
+            let mut trial = std::mem::take(&mut self.work.trial);
+            self.work.acc0.copy_from_slice(&y);
+            for _ in 0..GYRO_ITERATIONS {
+                let w = &mut self.work;
+                for (c, a) in w.scaled.iter_mut().zip(&y) {
+                    *c = gdt * d_omega * a;
+                }
+                trial.iter_mut().for_each(|v| *v = 0.0);
+                arch.dispatch(SubMatVec {
+                    y: &mut trial,
+                    m: &self.caches[ci].pg,
+                    c: &w.scaled,
+                });
+                self.woodbury(ci, &mut trial, sim.state.time)?;
+                let w = &self.work;
+                let (mut diff, mut size) = (0.0f64, 0.0f64);
+                for (t, (a0, a)) in trial.iter_mut().zip(w.acc0.iter().zip(&y)) {
+                    *t += a0;
+                    diff = diff.max((*t - a).abs());
+                    size = size.max(t.abs());
+                }
+                std::mem::swap(&mut y, &mut trial);
+                if diff <= 1e-14 * size {
+                    converged = true;
+                    break;
+                }
+            }
+            self.work.trial = trial;
+            if !converged {
+                self.work.y = y;
+                return if exact {
+                    Err(StepError::Singular {
+                        time: sim.state.time,
+                    })
+                } else {
+                    self.fast_increment_at(sim, nc, angle, next, next.speed)
+                };
+            }
+        }
+        self.work.y = y;
+        let w = &mut self.work;
         for i in 0..r {
             w.dq[i] = dt * etad[i] + c_q * etadd[i] + bdt2 * w.y[i];
         }
