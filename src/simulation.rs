@@ -7,12 +7,18 @@
 //!   (M + γΔt C + βΔt² K) q̈_{n+1} = F − C ṽ − K q̃   (all at t_{n+1}).
 //! The constant part M*0 = M + γΔt (C + ΩG) + βΔt² K splits, in the solver's DOF order (per
 //! shaft: lateral y, z, θy, θz node by node; then axial; then torsion), into independent
-//! bands (half-widths 7, 1, 1) factored once per (Δt, Ω). Everything that varies in time
-//! lives on a fixed basis B = [v, e_y, e_z, e_θx of each unbalanced gear]:
-//! M*(t) = M*0 + B S(t) Bᵀ, S = βΔt²·diag(k_n(t) + a1 c_n, 3×3 eccentric blocks). With
-//! Z = M*0⁻¹ B and BᵀZ precomputed at factorization, each step is one banded solve
-//! y0 = M*0⁻¹ f and the Woodbury correction q̈ = y0 − Z (I + S BᵀZ)⁻¹ S Bᵀ y0 (r ≤ 7):
-//! two banded products, no allocation, no re-assembly.
+//! bands (half-widths 7, 1, 1) factored once per (Δt, Ω_c); the state is kept in that
+//! order. Everything that varies in time lives on a fixed basis
+//! B = [v, e_y, e_z, e_θx of each unbalanced gear]: M*(t) = M*0 + B S(t) Bᵀ,
+//! S = βΔt²·diag(k_n(t) + a1 c_n, 3×3 eccentric blocks). With Z = M*0⁻¹ B and BᵀZ
+//! precomputed at factorization, each step is one banded solve y0 = M*0⁻¹ f and the
+//! Woodbury correction q̈ = y0 − Z (I + S BᵀZ)⁻¹ S Bᵀ y0 (r ≤ 7): two banded products, no
+//! allocation, no re-assembly. A speed Ω within 2 % of the factorization's Ω_c keeps it:
+//! the gyroscopic difference (Ω − Ω_c) G q̇_{n+1} is iterated out to round-off.
+//!
+//! Reduced path (`options.reduction` = m > 0, `simulation/reduced.rs`): the same step on
+//! q = T η with the basis of [`crate::modal_reduction`]; its cost per step does not depend
+//! on n.
 //!
 //! Dense reference: re-forms M, C, K and F of the whole system every step from the dense
 //! global matrices and the full eccentric terms, and LU-factors K̄ (faer, the paper's
