@@ -1243,7 +1243,43 @@ impl Simulation {
 
     /// Outputs at the current state.
     pub fn outputs(&self) -> Outputs {
-        let st = self.state();
+        match &self.reduced {
+            None => {
+                let st = self.state();
+                self.outputs_of(&st.q, &st.qd)
+            }
+            // Only the DOFs the outputs read, from their rows of T (O(r) each), so reading
+            // outputs does not form q = T η.
+            Some(red) => {
+                let (q, qd) = red.physical_at(&self.state, &self.iperm, &self.output_dofs());
+                self.outputs_of(&q, &qd)
+            }
+        }
+    }
+
+    /// The model DOFs [`Self::outputs`] reads: both gear nodes, the bearings' y and z, the
+    /// load coupling's θx (the mesh DOFs are those of the gear nodes).
+    fn output_dofs(&self) -> Vec<usize> {
+        let spec = &self.model.spec;
+        let (n1, n2) = spec
+            .gear_pair
+            .as_ref()
+            .map_or((1, spec.node_count()), |g| (g.gear1_node, g.gear2_node));
+        let mut dofs: Vec<usize> = (0..6)
+            .flat_map(|a| [global_dof(n1, a), global_dof(n2, a)])
+            .collect();
+        for b in &spec.bearings {
+            dofs.extend([global_dof(b.node, dof::Y), global_dof(b.node, dof::Z)]);
+        }
+        if let Some(l) = &spec.load_coupling {
+            dofs.push(global_dof(l.node, dof::THETA_X));
+        }
+        dofs
+    }
+
+    /// Outputs from model-order q and q̇ (only the output DOFs are read).
+    fn outputs_of(&self, q: &[f64], qd: &[f64]) -> Outputs {
+        let st = &self.state;
         let node6 = |v: &[f64], node: usize| -> [f64; 6] {
             let b = global_dof(node, 0);
             [v[b], v[b + 1], v[b + 2], v[b + 3], v[b + 4], v[b + 5]]
@@ -1258,7 +1294,7 @@ impl Simulation {
             .iter()
             .map(|b| {
                 let d = global_dof(b.node, dof::Y);
-                let (y, z, vy, vz) = (st.q[d], st.q[d + 1], st.qd[d], st.qd[d + 1]);
+                let (y, z, vy, vz) = (q[d], q[d + 1], qd[d], qd[d + 1]);
                 [
                     b.kyy * y + b.kyz * z + b.cyy * vy + b.cyz * vz,
                     b.kzy * y + b.kzz * z + b.czy * vy + b.czz * vz,
@@ -1270,8 +1306,8 @@ impl Simulation {
                 let p = m.mesh_phase(st.driver_angle);
                 (
                     m.stiffness.stiffness(p),
-                    m.tooth_force(&st.q, &st.qd, p),
-                    m.transmission_error(&st.q),
+                    m.tooth_force(q, qd, p),
+                    m.transmission_error(q),
                 )
             }
             None => (0.0, 0.0, 0.0),
@@ -1280,14 +1316,14 @@ impl Simulation {
         let output_torque = spec.load_coupling.as_ref().map_or(0.0, |l| {
             let d = global_dof(l.node, dof::THETA_X);
             let spin = spec.speed_ratio(spec.shaft_of_node(l.node).unwrap_or(0));
-            spin.signum() * coupling_torque(l, st.q[d], st.qd[d])
+            spin.signum() * coupling_torque(l, q[d], qd[d])
         });
         Outputs {
             time: st.time,
-            gear1: node6(&st.q, n1),
-            gear2: node6(&st.q, n2),
-            gear1_velocity: node6(&st.qd, n1),
-            gear2_velocity: node6(&st.qd, n2),
+            gear1: node6(q, n1),
+            gear2: node6(q, n2),
+            gear1_velocity: node6(qd, n1),
+            gear2_velocity: node6(qd, n2),
             bearing_forces,
             mesh_stiffness,
             mesh_force,

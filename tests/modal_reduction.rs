@@ -338,3 +338,32 @@ fn large_full_models_take_their_frequencies_from_a_ritz_basis() {
         assert!((a - b).abs() < 2e-7 * b, "{a} vs {b} Hz");
     }
 }
+
+#[test]
+fn reduced_outputs_are_those_of_the_physical_state() {
+    // outputs() reads rows of T only; the reference is the formed q = T η.
+    let spec = RotorSpec::paper();
+    let mut s = sim(&spec, 20, SolverKind::Fast);
+    let dt = s.dt();
+    s.advance_to(300.0 * dt).unwrap();
+    let o = s.outputs();
+    let st = s.state();
+    let mesh = s.mesh().unwrap();
+    let g = spec.gear_pair.as_ref().unwrap();
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1e-30);
+    for a in 0..6 {
+        assert!(close(o.gear1[a], st.q[6 * (g.gear1_node - 1) + a]));
+        assert!(close(
+            o.gear2_velocity[a],
+            st.qd[6 * (g.gear2_node - 1) + a]
+        ));
+    }
+    let p = mesh.mesh_phase(st.driver_angle);
+    assert!(close(o.mesh_force, mesh.tooth_force(&st.q, &st.qd, p)));
+    assert!(close(o.dte, mesh.transmission_error(&st.q)));
+    for (f, b) in o.bearing_forces.iter().zip(&spec.bearings) {
+        let d = 6 * (b.node - 1) + 1;
+        let fy = b.kyy * st.q[d] + b.kyz * st.q[d + 1] + b.cyy * st.qd[d] + b.cyz * st.qd[d + 1];
+        assert!(close(f[0], fy), "{} vs {fy}", f[0]);
+    }
+}

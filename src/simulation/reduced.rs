@@ -279,6 +279,29 @@ impl Reduced {
         }
     }
 
+    /// Model-order q and q̇ with only `dofs` filled (rows of T times η, η̇), the rest 0.
+    pub(super) fn physical_at(
+        &self,
+        st: &SimState,
+        iperm: &[usize],
+        dofs: &[usize],
+    ) -> (Vec<f64>, Vec<f64>) {
+        let (n, r) = (self.basis.n, self.r);
+        let (mut q, mut qd) = (vec![0.0; n], vec![0.0; n]);
+        for &d in dofs {
+            let k = iperm[d];
+            let (mut a, mut b) = (0.0, 0.0);
+            for j in 0..r {
+                let t = self.basis.t[j * n + k];
+                a += t * st.modal[j];
+                b += t * st.modal[r + j];
+            }
+            q[d] = a;
+            qd[d] = b;
+        }
+        (q, qd)
+    }
+
     /// η = TᵀM0 q of a physical state (and rates), 3r entries.
     pub(super) fn project(&self, st: &SimState, m0: &BlockBand, iperm: &[usize]) -> Vec<f64> {
         let n = self.basis.n;
