@@ -195,6 +195,30 @@ const GYRO_FLOOR: f64 = 100.0;
 /// Fixed-point iterations allowed before the step is redone with a factorization at Ω.
 const GYRO_ITERATIONS: usize = 8;
 
+/// Fixed-point iteration x ← g(x) of the gyroscopic correction: `g(x, out)` writes the
+/// next iterate into `out`; stops when two iterates agree to 1e-14 of their largest entry,
+/// after at most [`GYRO_ITERATIONS`] rounds. `x` ends as the last iterate; `Ok(false)` if
+/// it did not settle.
+fn gyro_fixed_point(
+    x: &mut Vec<f64>,
+    scratch: &mut Vec<f64>,
+    mut g: impl FnMut(&[f64], &mut [f64]) -> Result<(), StepError>,
+) -> Result<bool, StepError> {
+    for _ in 0..GYRO_ITERATIONS {
+        g(x, scratch)?;
+        let (mut diff, mut size) = (0.0f64, 0.0f64);
+        for (a, b) in x.iter().zip(scratch.iter()) {
+            diff = diff.max((a - b).abs());
+            size = size.max(b.abs());
+        }
+        std::mem::swap(x, scratch);
+        if diff <= 1e-14 * size {
+            return Ok(true);
+        }
+    }
+    Ok(false)
+}
+
 /// The factorization speed for a step at Ω: the state's Ω_c while Ω stays within
 /// [`GYRO_BAND`] of it, else Ω itself.
 fn gyro_reference(omega_c: f64, omega: f64) -> f64 {
@@ -1021,39 +1045,19 @@ impl Simulation {
             self.g.mul_add(-d_omega, &w.vt, rhs);
             w.f0.copy_from_slice(rhs);
         }
+        // The work vectors are taken out for the solve and always put back.
         let mut acc = std::mem::take(&mut self.work.rhs);
-        self.apply_inverse(ci, &mut acc)?;
-        if d_omega != 0.0 {
-            let mut converged = false;
-            let mut trial = std::mem::take(&mut self.work.next);
-            for _ in 0..GYRO_ITERATIONS {
-                trial.copy_from_slice(&self.work.f0);
-                self.g.mul_add(-gdt * d_omega, &acc, &mut trial);
-                self.apply_inverse(ci, &mut trial)?;
-                let (mut diff, mut size) = (0.0f64, 0.0f64);
-                for (a, b) in acc.iter().zip(&trial) {
-                    diff = diff.max((a - b).abs());
-                    size = size.max(b.abs());
-                }
-                std::mem::swap(&mut acc, &mut trial);
-                if diff <= 1e-14 * size {
-                    converged = true;
-                    break;
-                }
-            }
-            self.work.next = trial;
-            if !converged {
-                self.work.rhs = acc;
-                return if exact {
-                    Err(StepError::Singular {
-                        time: self.state.time,
-                    })
-                } else {
-                    self.fast_increment_at(nc, angle, next, next.speed)
-                };
-            }
-        }
+        let settled = self.accelerations(ci, &mut acc, gdt * d_omega);
         self.work.rhs = acc;
+        if !settled? {
+            return if exact {
+                Err(StepError::Singular {
+                    time: self.state.time,
+                })
+            } else {
+                self.fast_increment_at(nc, angle, next, next.speed)
+            };
+        }
         // q_{n+1} = q̃ + βΔt² q̈_{n+1}, q̇_{n+1} = ṽ + γΔt q̈_{n+1}, in place.
         let w = &mut self.work;
         for ((q, v), &acc) in w.qt.iter_mut().zip(w.vt.iter_mut()).zip(&w.rhs) {
@@ -1061,6 +1065,31 @@ impl Simulation {
             *v += gdt * acc;
         }
         Ok(())
+    }
+
+    /// acc ← q̈_{n+1} from the load f in `acc` (and `work.f0` when ΔΩ ≠ 0): M*(t)⁻¹ f,
+    /// then the gyroscopic fixed point with `g_dt_d_omega` = γΔtΔΩ. `Ok(false)` if it
+    /// did not settle.
+    fn accelerations(
+        &mut self,
+        ci: usize,
+        acc: &mut Vec<f64>,
+        g_dt_d_omega: f64,
+    ) -> Result<bool, StepError> {
+        self.apply_inverse(ci, acc)?;
+        if g_dt_d_omega == 0.0 {
+            return Ok(true);
+        }
+        let mut trial = std::mem::take(&mut self.work.next);
+        let f0 = std::mem::take(&mut self.work.f0);
+        let settled = gyro_fixed_point(acc, &mut trial, |a, out| {
+            out.copy_from_slice(&f0);
+            self.g.mul_add(-g_dt_d_omega, a, out);
+            self.apply_inverse(ci, out)
+        });
+        self.work.f0 = f0;
+        self.work.next = trial;
+        settled
     }
 
     /// v ← M*(t)⁻¹ v: the banded solve with factorization `ci`, then the Woodbury

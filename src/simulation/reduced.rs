@@ -14,8 +14,8 @@ use faer::Mat;
 use nalgebra::DMatrix;
 
 use super::{
-    DenseSystem, GYRO_ITERATIONS, Inputs, SimState, Simulation, SolverKind, StepError,
-    VaryingContext, gyro_reference, newmark_dense, varying_terms, woodbury_coefficients,
+    DenseSystem, Inputs, SimState, Simulation, SolverKind, StepError, VaryingContext,
+    gyro_fixed_point, gyro_reference, newmark_dense, varying_terms, woodbury_coefficients,
 };
 use crate::banded::BlockBand;
 use crate::eccentric_mass::UnbalanceModel;
@@ -513,6 +513,46 @@ impl Reduced {
         Ok(())
     }
 
+    /// y ← η̈_{n+1} from y0 (ΔΩ PG̃ ṽ already subtracted): W(y0), then the gyroscopic
+    /// fixed point η̈ ← W(y0) − W(PG̃ γΔtΔΩ η̈) (W is linear) with `g_dt_d_omega` =
+    /// γΔtΔΩ. `Ok(false)` if it did not settle.
+    fn accelerations(
+        &mut self,
+        ci: usize,
+        y: &mut Vec<f64>,
+        g_dt_d_omega: f64,
+        time: f64,
+    ) -> Result<bool, StepError> {
+        self.woodbury(ci, y, time)?;
+        if g_dt_d_omega == 0.0 {
+            return Ok(true);
+        }
+        let mut trial = std::mem::take(&mut self.work.trial);
+        let mut scaled = std::mem::take(&mut self.work.scaled);
+        let mut acc0 = std::mem::take(&mut self.work.acc0);
+        acc0.copy_from_slice(y);
+        let settled = gyro_fixed_point(y, &mut trial, |a, out| {
+            for (c, x) in scaled.iter_mut().zip(a) {
+                *c = g_dt_d_omega * x;
+            }
+            out.iter_mut().for_each(|v| *v = 0.0);
+            pulp::Arch::new().dispatch(SubMatVec {
+                y: out,
+                m: &self.caches[ci].pg,
+                c: &scaled,
+            });
+            self.woodbury(ci, out, time)?;
+            for (o, a0) in out.iter_mut().zip(&acc0) {
+                *o += a0;
+            }
+            Ok(())
+        });
+        self.work.trial = trial;
+        self.work.scaled = scaled;
+        self.work.acc0 = acc0;
+        settled
+    }
+
     /// y ← W(y) = y − Z (I + S BᵀZ)⁻¹ S Bᵀ y with the step's S (in `work.s`).
     fn woodbury(&mut self, ci: usize, y: &mut [f64], time: f64) -> Result<(), StepError> {
         let rank = self.wb.len();
@@ -643,51 +683,19 @@ impl Reduced {
                 c: &w.scaled,
             });
         }
+        // The work vectors are taken out for the solve and always put back.
         let mut y = std::mem::take(&mut self.work.y);
-        self.woodbury(ci, &mut y, sim.state.time)?;
-        if d_omega != 0.0 {
-            // η̈_{k+1} = η̈⁰ − γΔtΔΩ W(PG̃ η̈_k) (W is linear).
-            let mut converged = false;
-            let mut trial = std::mem::take(&mut self.work.trial);
-            self.work.acc0.copy_from_slice(&y);
-            for _ in 0..GYRO_ITERATIONS {
-                let w = &mut self.work;
-                for (c, a) in w.scaled.iter_mut().zip(&y) {
-                    *c = gdt * d_omega * a;
-                }
-                trial.iter_mut().for_each(|v| *v = 0.0);
-                arch.dispatch(SubMatVec {
-                    y: &mut trial,
-                    m: &self.caches[ci].pg,
-                    c: &w.scaled,
-                });
-                self.woodbury(ci, &mut trial, sim.state.time)?;
-                let w = &self.work;
-                let (mut diff, mut size) = (0.0f64, 0.0f64);
-                for (t, (a0, a)) in trial.iter_mut().zip(w.acc0.iter().zip(&y)) {
-                    *t += a0;
-                    diff = diff.max((*t - a).abs());
-                    size = size.max(t.abs());
-                }
-                std::mem::swap(&mut y, &mut trial);
-                if diff <= 1e-14 * size {
-                    converged = true;
-                    break;
-                }
-            }
-            self.work.trial = trial;
-            if !converged {
-                self.work.y = y;
-                return if exact {
-                    Err(StepError::Singular {
-                        time: sim.state.time,
-                    })
-                } else {
-                    self.fast_increment_at(sim, nc, angle, next, next.speed)
-                };
-            }
-        }
+        let settled = self.accelerations(ci, &mut y, gdt * d_omega, sim.state.time);
         self.work.y = y;
+        if !settled? {
+            return if exact {
+                Err(StepError::Singular {
+                    time: sim.state.time,
+                })
+            } else {
+                self.fast_increment_at(sim, nc, angle, next, next.speed)
+            };
+        }
         let w = &mut self.work;
         for i in 0..r {
             w.dq[i] = dt * etad[i] + c_q * etadd[i] + bdt2 * w.y[i];
