@@ -755,7 +755,7 @@ impl Simulation {
         &mut self.state
     }
 
-    /// The modal reduction's size r (0 for the full model) and its basis.
+    /// The modal reduction's basis (None for the full model).
     pub fn reduction(&self) -> Option<&crate::modal_reduction::ReductionBasis> {
         self.reduced.as_ref().map(|r| r.basis())
     }
