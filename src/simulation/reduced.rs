@@ -427,14 +427,10 @@ impl Reduced {
         let mut zw = Vec::with_capacity(r * rank);
         let mut btz = vec![0.0; rank * rank];
         for (j, &cj) in self.wb.iter().enumerate() {
-            zw.extend(zl.column(cj).iter());
+            let z = &zl.as_slice()[cj * r..(cj + 1) * r];
+            zw.extend_from_slice(z);
             for (k, &ck) in self.wb.iter().enumerate() {
-                btz[j * rank + k] = self
-                    .load(ck)
-                    .iter()
-                    .zip(zl.column(cj).iter())
-                    .map(|(x, y)| x * y)
-                    .sum();
+                btz[j * rank + k] = dot(self.load(ck), z);
             }
         }
         self.factorizations += 1;
