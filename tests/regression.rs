@@ -1,0 +1,118 @@
+//! Bit-for-bit regression of the FMU's outputs: fixed runs through the C ABI (the packaged
+//! library as a master drives it) hashed with FNV-1a 64 over the bits of every output after
+//! every step and of every calculated parameter, compared with the hashes recorded when the
+//! run was last accepted. A refactoring must leave them unchanged; a deliberate change of
+//! the physics or the solver's arithmetic updates the recorded value in the same commit,
+//! saying why.
+//!
+//! The bits depend on the machine's SIMD level: the reduced path's dense kernel and faer's
+//! dense factorizations use AVX2 + FMA where the CPU has them (run-time dispatch). The
+//! hashes were recorded on x86-64 with AVX2 and FMA and without AVX-512; elsewhere the test
+//! says so and checks only that the run completes.
+
+mod support;
+use support::*;
+
+/// Hashes recorded on x86-64 with AVX2 + FMA, without AVX-512.
+const PAPER_CASE_RIPPLE: u64 = 0x0072_5865_1a4a_9104;
+const REDUCED_RIPPLE: u64 = 0x70ab_01e3_9885_0d11;
+const SPEED_RAMP: u64 = 0x4584_0d70_10b1_dea8;
+
+/// FNV-1a 64 over little-endian f64 bits.
+fn hash(values: impl IntoIterator<Item = f64>) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for v in values {
+        for b in v.to_bits().to_le_bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    h
+}
+
+fn recorded_machine() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+            && !std::arch::is_x86_feature_detected!("avx512f")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+fn calculated() -> Vec<u32> {
+    VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::CalculatedParameter)
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// `steps` communication steps of `h` from an initialized instance: the torque follows the
+/// paper's 32 Hz ripple (126 ± 12.6 N·m, held over each step), the speed ramps at
+/// `speed_rate` [rpm/s] through the input derivative. Hash of the calculated parameters and
+/// every output after every step.
+fn run_hash(f: &Fmu, steps: usize, h: f64, speed_rate: f64) -> u64 {
+    let outs = outputs();
+    let mut values = f.get(&calculated()).unwrap();
+    for i in 0..steps {
+        let t = h * i as f64;
+        let torque = 126.0 + 12.6 * (2.0 * std::f64::consts::PI * 32.0 * t).sin();
+        assert_eq!(f.set(VR_INPUT_TORQUE, torque), fmi2OK);
+        if speed_rate != 0.0 {
+            assert_eq!(f.set(VR_INPUT_SPEED, 10_000.0 + speed_rate * t), fmi2OK);
+            let (vr, order) = (VR_INPUT_SPEED, 1);
+            let status =
+                unsafe { (api().fmi2SetRealInputDerivatives)(f.c, &vr, 1, &order, &speed_rate) };
+            assert_eq!(status, fmi2OK);
+        }
+        assert_eq!(f.step(t, h), fmi2OK, "{}", f.sink.dump());
+        values.extend(f.get(&outs).unwrap());
+    }
+    hash(values)
+}
+
+fn check(name: &str, got: u64, recorded: u64) {
+    if recorded_machine() {
+        assert_eq!(
+            got, recorded,
+            "{name}: the outputs changed bit for bit against the recorded run \
+             (got {got:#018x}); a deliberate change updates the constant in tests/regression.rs"
+        );
+    } else {
+        eprintln!("{name}: hash {got:#018x}; recorded on x86-64 AVX2 + FMA only, not compared");
+    }
+}
+
+#[test]
+fn paper_case_with_torque_ripple_is_bit_identical() {
+    let f = new_fmu();
+    f.init();
+    check(
+        "paper case",
+        run_hash(&f, 500, 1e-4, 0.0),
+        PAPER_CASE_RIPPLE,
+    );
+}
+
+#[test]
+fn reduced_model_with_torque_ripple_is_bit_identical() {
+    let f = new_fmu();
+    assert_eq!(set_int(&f, VR_SOLVER_REDUCTION, 40), fmi2OK);
+    f.init();
+    check(
+        "reduced, m = 40",
+        run_hash(&f, 300, 1e-4, 0.0),
+        REDUCED_RIPPLE,
+    );
+}
+
+#[test]
+fn speed_ramp_is_bit_identical() {
+    let f = new_fmu();
+    f.init();
+    check("speed ramp", run_hash(&f, 200, 1e-4, -20_000.0), SPEED_RAMP);
+}
