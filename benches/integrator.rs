@@ -10,9 +10,9 @@
 
 use std::time::Instant;
 
-use helical_gear_rotor::shaft_stress::{StressOptions, stress_maxima};
 use helical_gear_rotor::simulation::{Simulation, SimulationOptions, SolverKind};
 use helical_gear_rotor::spec::{RotorSpec, StageParams};
+use helical_gear_rotor::strength::shaft::{StressOptions, stress_maxima};
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
 /// The reference step for the real-time factor [s].

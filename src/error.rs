@@ -3,8 +3,8 @@
 
 use thiserror::Error;
 
-use crate::gear_geometry::GearError;
-use crate::mesh_stiffness::MeshError;
+use crate::gear::geometry::GearError;
+use crate::gear::mesh_stiffness::MeshError;
 
 /// An invalid rotor specification.
 #[derive(Debug, Clone, PartialEq, Error)]

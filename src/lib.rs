@@ -8,32 +8,18 @@
 //! Conventions (see README "Model"): shafts along +x, node DOF (x, y, z, θx, θy, θz),
 //! SI units, 1-based node numbers in the specification as in the paper.
 
-pub mod banded;
-pub mod bearing;
-pub mod disk;
-pub mod eccentric_mass;
 pub mod error;
 #[cfg(feature = "fmi")]
 pub mod fmi;
-pub mod gear_geometry;
-pub mod gear_mesh;
-pub mod kernels;
-pub mod load_coupling;
-pub mod mesh_stiffness;
-pub mod modal;
-pub mod modal_reduction;
-pub mod newmark;
-pub mod rayleigh;
+pub mod gear;
 #[cfg(feature = "fmi")]
 pub mod rotor_fmu;
-pub mod rotor_model;
-pub mod section_stress;
-pub mod shaft_stress;
 pub mod simulation;
+pub mod solver;
 pub mod spec;
 pub mod strength;
-pub mod timoshenko;
+pub mod structure;
 
 pub use error::{AnalysisError, SpecError};
-pub use rotor_model::RotorModel;
 pub use spec::RotorSpec;
+pub use structure::RotorModel;

@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::SpecError;
-use crate::gear_geometry::GearParams;
+use crate::gear::geometry::GearParams;
 
 /// Isotropic linear-elastic shaft material.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -556,7 +556,7 @@ impl RotorSpec {
                     "gear 2 must sit on shaft 2",
                 ));
             }
-            crate::gear_mesh::validate_pair(g)?;
+            crate::gear::mesh::validate_pair(g)?;
         }
         for s in 0..self.shafts.len() {
             let ratio = self.speed_ratio(s);

@@ -5,7 +5,7 @@
 
 use faer::Mat;
 use faer::linalg::solvers::Solve;
-use helical_gear_rotor::banded::{BandMatrix, BlockBand};
+use helical_gear_rotor::solver::banded::{BandMatrix, BlockBand};
 
 /// Deterministic pseudo-random numbers in [-1, 1) (SplitMix64).
 fn rng(seed: &mut u64) -> f64 {

@@ -4,7 +4,7 @@
 use std::f64::consts::PI;
 use std::ops::{Add, Mul, Neg, Sub};
 
-use helical_gear_rotor::eccentric_mass::{
+use helical_gear_rotor::gear::eccentric_mass::{
     DOF_THETA_X, DOF_X, DOF_Y, DOF_Z, EccentricMass, EccentricMassError, TrigScalar, UnbalanceModel,
 };
 use nalgebra::{Matrix3x4, Matrix4, Vector4};
@@ -541,7 +541,7 @@ fn constant_plus_varying_and_low_rank_factorization() {
         let comb = lr.m.combine(2.0, &lr.k, -3.0).to_matrix();
         assert_mat_close(&comb, &(var.m * 2.0 - var.k * 3.0), 1e-14, "combine");
     }
-    let z = helical_gear_rotor::eccentric_mass::ThetaCross::zero();
+    let z = helical_gear_rotor::gear::eccentric_mass::ThetaCross::zero();
     assert_eq!(z.to_matrix(), Matrix4::zeros());
 }
 
@@ -575,7 +575,7 @@ fn none_and_constant_force_models() {
     let (th, w, al) = (0.9, 1047.2, 2.0e3);
     assert_eq!(
         em.terms(UnbalanceModel::None, th, w, al, false),
-        helical_gear_rotor::eccentric_mass::EccentricTerms::zero()
+        helical_gear_rotor::gear::eccentric_mass::EccentricTerms::zero()
     );
     let cf = em.terms(UnbalanceModel::ConstantForce, th, w, al, false);
     assert_eq!(cf.m, Matrix4::zeros());

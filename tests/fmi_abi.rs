@@ -675,8 +675,8 @@ fn logging_on_reports_calls_and_events() {
 // ---- Physics through the ABI ---------------------------------------------------------
 
 use helical_gear_rotor::RotorSpec;
-use helical_gear_rotor::shaft_stress::{StressOptions, stress_maxima};
 use helical_gear_rotor::simulation::{Inputs, Simulation, SimulationOptions};
+use helical_gear_rotor::strength::shaft::{StressOptions, stress_maxima};
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
 

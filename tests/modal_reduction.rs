@@ -5,15 +5,15 @@
 //! and divergence.
 
 use faer::Mat;
-use helical_gear_rotor::banded::BlockBand;
-use helical_gear_rotor::modal::undamped_modes;
-use helical_gear_rotor::modal_reduction::{Structure, reduction_basis};
-use helical_gear_rotor::rotor_model::RotorModel;
-use helical_gear_rotor::shaft_stress::{StressOptions, stress_maxima};
 use helical_gear_rotor::simulation::{
     InitialCondition, Inputs, SimState, Simulation, SimulationOptions, SolverKind, StepError,
 };
+use helical_gear_rotor::solver::banded::BlockBand;
+use helical_gear_rotor::solver::modal_reduction::{Structure, reduction_basis};
 use helical_gear_rotor::spec::{RotorSpec, StageParams};
+use helical_gear_rotor::strength::shaft::{StressOptions, stress_maxima};
+use helical_gear_rotor::structure::RotorModel;
+use helical_gear_rotor::structure::modal::undamped_modes;
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
 
@@ -315,8 +315,8 @@ fn reduced_divergence_is_reported_and_the_state_kept() {
 fn large_full_models_take_their_frequencies_from_a_ritz_basis() {
     // 66 elements per shaft (804 DOF): above the dense-analysis limit of 780 DOF. Second
     // method: the dense gyroscopic analysis of the same matrices (no unbalance masses).
-    use helical_gear_rotor::eccentric_mass::UnbalanceModel;
-    use helical_gear_rotor::modal::rotor_modes_at_speed;
+    use helical_gear_rotor::gear::eccentric_mass::UnbalanceModel;
+    use helical_gear_rotor::structure::modal::rotor_modes_at_speed;
     let spec = RotorSpec::from_stage(&StageParams {
         shaft_elements: 66,
         ..StageParams::paper()

@@ -3,8 +3,8 @@
 
 use std::f64::consts::PI;
 
-use helical_gear_rotor::modal::rotor_modes_at_speed;
-use helical_gear_rotor::rayleigh::Rayleigh;
+use helical_gear_rotor::structure::modal::rotor_modes_at_speed;
+use helical_gear_rotor::structure::rayleigh::Rayleigh;
 use helical_gear_rotor::{RotorModel, RotorSpec};
 
 #[test]

@@ -1,4 +1,4 @@
-//! Tests of `helical_gear_rotor::section_stress`.
+//! Tests of `helical_gear_rotor::strength::section`.
 //!
 //! Independent references: textbook shaft formulas written in terms of the
 //! diameter (τ = 16T/(πd³), σ = 32M/(πd³), σ = 4N/(πd²), hollow-shaft forms
@@ -9,11 +9,11 @@
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
-use helical_gear_rotor::section_stress::{
-    DEFAULT_SURFACE_POINTS, Resultants, Section, SectionError, station_maxima, stress_at,
-    surface_points,
+use helical_gear_rotor::strength::criteria::{UstParams, evaluate, principal_stresses};
+use helical_gear_rotor::strength::section::{
+    DEFAULT_SURFACE_POINTS, InvalidSection, Resultants, Section, SectionError, station_maxima,
+    stress_at, surface_points,
 };
-use helical_gear_rotor::strength::{UstParams, evaluate, principal_stresses};
 use nalgebra::Matrix3;
 
 const D: f64 = 0.030; // shaft diameter [m]
@@ -77,7 +77,7 @@ fn section_validation() {
         (0.01, f64::INFINITY, "inner_radius"),
     ] {
         match Section::new(ro, ri) {
-            Err(SectionError::InvalidSection { field: f, .. }) => assert_eq!(f, field),
+            Err(InvalidSection { field: f, .. }) => assert_eq!(f, field),
             other => panic!("expected error for ({ro}, {ri}): {other:?}"),
         }
     }

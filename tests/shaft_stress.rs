@@ -14,15 +14,15 @@ use std::f64::consts::PI;
 
 use faer::Mat;
 use faer::prelude::Solve;
-use helical_gear_rotor::rotor_model::{dof, global_dof};
-use helical_gear_rotor::section_stress::{Section, stress_at};
-use helical_gear_rotor::shaft_stress::{
+use helical_gear_rotor::spec::{BearingSpec, ElementSpec, Material, ShaftSpec};
+use helical_gear_rotor::strength::criteria::{self as criteria, UstParams};
+use helical_gear_rotor::strength::section::stress_at;
+use helical_gear_rotor::strength::shaft::{
     StressError, StressField, StressOptions, StressPoint, section_resultants, shaft_criteria,
     stress_field, stress_maxima,
 };
-use helical_gear_rotor::spec::{BearingSpec, ElementSpec, Material, ShaftSpec};
-use helical_gear_rotor::strength::{self, UstParams};
-use helical_gear_rotor::timoshenko::TimoshenkoElement;
+use helical_gear_rotor::structure::timoshenko::TimoshenkoElement;
+use helical_gear_rotor::structure::{dof, global_dof};
 use helical_gear_rotor::{RotorModel, RotorSpec};
 use nalgebra::{SMatrix, SVector, Vector3};
 
@@ -100,7 +100,7 @@ fn cantilever(el: &TimoshenkoElement, tip_load: [f64; 6]) -> SVector<f64, 12> {
 // ---------------------------------------------------------------------------------------
 
 /// `shaft_criteria` (Mohr's circle) against the general symmetric solver
-/// `strength::evaluate` on states [[σ, τxy, τxz], [τxy, 0, 0], [τxz, 0, 0]] spanning
+/// `criteria::evaluate` on states [[σ, τxy, τxz], [τxy, 0, 0], [τxz, 0, 0]] spanning
 /// pure shear, uniaxial, tension- and compression-dominated, tiny shear and mixed
 /// magnitudes (deterministic pseudo-random). Reference: the second method; tolerance
 /// 1e-12 × the largest entry for principal stresses and all criteria (b, α varied).
@@ -133,8 +133,8 @@ fn closed_form_criteria_match_general_solver() {
     }
     for (k, [s, txy, txz]) in states.into_iter().enumerate() {
         let params = UstParams::new(0.5 * (1.0 + next()), 0.55 + 0.45 * next().abs()).unwrap();
-        let general = strength::evaluate(
-            &strength::stress_tensor(s, 0.0, 0.0, txy, 0.0, txz),
+        let general = criteria::evaluate(
+            &criteria::stress_tensor(s, 0.0, 0.0, txy, 0.0, txz),
             &params,
         );
         let closed = shaft_criteria(s, txy, txz, &params);
@@ -173,7 +173,7 @@ fn cantilever_in_xy_plane_tension_on_convex_side() {
     let el = paper_element(l);
     let q = cantilever(&el, [0.0, p, 0.0, 0.0, 0.0, 0.0]);
     assert!(q[7] > 0.0, "tip moves toward +y");
-    let sec = Section::from(el.section);
+    let sec = el.section;
     let (c, i) = (sec.outer_radius, sec.second_moment());
     for xi in [0.0, 0.25, 0.5, 1.0] {
         let r = section_resultants(&el, xi, &q);
@@ -204,7 +204,7 @@ fn cantilever_in_xz_plane_tension_on_convex_side() {
     let el = paper_element(l);
     let q = cantilever(&el, [0.0, 0.0, p, 0.0, 0.0, 0.0]);
     assert!(q[8] > 0.0, "tip moves toward +z");
-    let sec = Section::from(el.section);
+    let sec = el.section;
     let (c, i) = (sec.outer_radius, sec.second_moment());
     for xi in [0.0, 0.5, 0.75, 1.0] {
         let r = section_resultants(&el, xi, &q);

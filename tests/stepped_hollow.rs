@@ -9,9 +9,9 @@
 
 use std::f64::consts::PI;
 
-use helical_gear_rotor::modal::undamped_modes;
-use helical_gear_rotor::rotor_model::{NODE_DOF, RotorModel, dof};
 use helical_gear_rotor::spec::{BearingSpec, ElementSpec, Material, RotorSpec, ShaftSpec};
+use helical_gear_rotor::structure::modal::undamped_modes;
+use helical_gear_rotor::structure::{NODE_DOF, RotorModel, dof};
 
 fn pinned(elements: Vec<ElementSpec>) -> RotorSpec {
     let n = elements.len();

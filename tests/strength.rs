@@ -1,12 +1,12 @@
-//! Tests of `helical_gear_rotor::strength`.
+//! Tests of `helical_gear_rotor::strength::criteria`.
 //!
 //! Independent references: nalgebra `SymmetricEigen` (QR-based symmetric eigen
 //! solver) and constructed spectra `R·diag(λ)·Rᵀ`; textbook closed forms for
 //! uniaxial tension/compression and pure shear (Yu, *Unified Strength Theory and
 //! Its Applications*, Springer 2018, ch. 4–5; any mechanics-of-materials text).
 
-use helical_gear_rotor::strength::{
-    self, Criteria, StrengthError, UstParams, evaluate, invariants, mohr_coulomb,
+use helical_gear_rotor::strength::criteria::{
+    self as criteria, Criteria, StrengthError, UstParams, evaluate, invariants, mohr_coulomb,
     principal_stresses, stress_tensor, tresca, twin_shear, unified, unified_branch1,
     unified_branch2, unified_first_branch, unified_function, von_mises,
 };
@@ -443,7 +443,7 @@ fn evaluate_matches_individual_functions() {
         let p = principal_stresses(&t);
         assert_eq!(c.principal, p);
         assert_eq!(c.von_mises, von_mises(&p));
-        assert_eq!(c.tresca, strength::tresca(&p));
+        assert_eq!(c.tresca, criteria::tresca(&p));
         assert_eq!(c.twin_shear, twin_shear(&p));
         assert_eq!(c.unified, unified(&p, &params));
         // von Mises from the tensor components (independent formula).

@@ -4,7 +4,7 @@
 //! and rotary mass), rigid-body kinematics, and the exact Timoshenko cantilever deflection.
 
 use helical_gear_rotor::spec::{ElementSpec, Material};
-use helical_gear_rotor::timoshenko::{Mat12, TimoshenkoElement};
+use helical_gear_rotor::structure::timoshenko::{Mat12, TimoshenkoElement};
 use nalgebra::{SMatrix, SVector};
 
 fn element(length: f64, ro: f64, ri: f64) -> TimoshenkoElement {

@@ -4,10 +4,10 @@
 
 use std::fmt::Write as _;
 
-use helical_gear_rotor::eccentric_mass::UnbalanceModel;
-use helical_gear_rotor::modal::{SpeedMode, rotor_modes_at_speed};
-use helical_gear_rotor::shaft_stress::{StressMaxima, StressOptions, stress_maxima};
+use helical_gear_rotor::gear::eccentric_mass::UnbalanceModel;
 use helical_gear_rotor::simulation::{Simulation, SimulationOptions};
+use helical_gear_rotor::strength::shaft::{StressMaxima, StressOptions, stress_maxima};
+use helical_gear_rotor::structure::modal::{SpeedMode, rotor_modes_at_speed};
 use helical_gear_rotor::{RotorModel, RotorSpec};
 
 const RPM: f64 = std::f64::consts::PI / 30.0;

@@ -1,6 +1,6 @@
 //! The reduced-coordinate solver of [`Simulation`]: the full fast path's step
 //! (acceleration-form Newmark, Woodbury update of the time-varying mesh and eccentric
-//! terms) on q = T η, T from [`crate::modal_reduction`] (TᵀM0T = I).
+//! terms) on q = T η, T from [`crate::solver::modal_reduction`] (TᵀM0T = I).
 //!
 //! The constant reduced matrices K̃ = TᵀK0T, C̃ = Tᵀ(C0 + ΩG)T are dense r × r. Per
 //! (Δt, Ω), P = (I + γΔt C̃ + βΔt² K̃)⁻¹ is formed once with A = P K̃, B = P C̃ and P times
@@ -17,13 +17,13 @@ use super::{
     DenseSystem, Inputs, SimState, Simulation, SolverKind, StepError, VaryingContext,
     gyro_fixed_point, gyro_reference, newmark_dense, varying_terms, woodbury_coefficients,
 };
-use crate::banded::BlockBand;
-use crate::eccentric_mass::UnbalanceModel;
 use crate::error::AnalysisError;
-use crate::kernels::{SubMatVec, axpy, dot};
-use crate::modal::complex_modes;
-use crate::modal_reduction::ReductionBasis;
-use crate::newmark::NewmarkConstants;
+use crate::gear::eccentric_mass::UnbalanceModel;
+use crate::solver::banded::BlockBand;
+use crate::solver::kernels::{SubMatVec, axpy, dot};
+use crate::solver::modal_reduction::ReductionBasis;
+use crate::solver::newmark::NewmarkConstants;
+use crate::structure::modal::complex_modes;
 
 /// The reduced model and its per-(Δt, Ω) factorizations.
 #[derive(Debug, Clone)]

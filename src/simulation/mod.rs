@@ -17,7 +17,7 @@
 //! the gyroscopic difference (Ω − Ω_c) G q̇_{n+1} is iterated out to round-off.
 //!
 //! Reduced path (`options.reduction` = m > 0, `simulation/reduced.rs`): the same step on
-//! q = T η with the basis of [`crate::modal_reduction`]; its cost per step does not depend
+//! q = T η with the basis of [`crate::solver::modal_reduction`]; its cost per step does not depend
 //! on n.
 //!
 //! Dense reference: re-forms M, C, K and F of the whole system every step from the dense
@@ -30,17 +30,17 @@ use faer::Mat;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::banded::{BlockBand, BlockBandLu, BlockLayout};
-use crate::eccentric_mass::{EccentricMass, UnbalanceModel};
 use crate::error::{AnalysisError, SpecError};
-use crate::gear_mesh::GearMesh;
-use crate::load_coupling::coupling_torque;
-use crate::modal::{complex_modes, undamped_modes};
-use crate::modal_reduction::{Structure, reduction_basis};
-use crate::newmark::{NewmarkConstants, NewmarkParams};
-use crate::rayleigh::Rayleigh;
-use crate::rotor_model::{RotorModel, dof, global_dof};
+use crate::gear::eccentric_mass::{EccentricMass, UnbalanceModel};
+use crate::gear::mesh::GearMesh;
+use crate::solver::banded::{BlockBand, BlockBandLu, BlockLayout};
+use crate::solver::modal_reduction::{Structure, reduction_basis};
+use crate::solver::newmark::{NewmarkConstants, NewmarkParams};
 use crate::spec::RotorSpec;
+use crate::structure::load_coupling::coupling_torque;
+use crate::structure::modal::{complex_modes, undamped_modes};
+use crate::structure::rayleigh::Rayleigh;
+use crate::structure::{RotorModel, dof, global_dof};
 
 mod reduced;
 use reduced::Reduced;
@@ -85,7 +85,7 @@ pub struct SimulationOptions {
     pub divergence_limit: f64,
     /// Modal reduction: 0 = the full finite-element model; m ≥ 1 = the lowest m modes of
     /// the constant structure plus static attachment vectors at the gear, drive, bearing
-    /// and load-coupling DOFs ([`crate::modal_reduction`]), the time-varying mesh and
+    /// and load-coupling DOFs ([`crate::solver::modal_reduction`]), the time-varying mesh and
     /// eccentric terms applied exactly in the reduced coordinates.
     #[serde(default)]
     pub reduction: usize,
@@ -756,7 +756,7 @@ impl Simulation {
     }
 
     /// The modal reduction's basis (None for the full model).
-    pub fn reduction(&self) -> Option<&crate::modal_reduction::ReductionBasis> {
+    pub fn reduction(&self) -> Option<&crate::solver::modal_reduction::ReductionBasis> {
         self.reduced.as_ref().map(|r| r.basis())
     }
 

@@ -35,7 +35,8 @@
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
-use crate::strength::{self, StrengthError, UstParams};
+use crate::strength::criteria::{self as criteria, StrengthError, UstParams};
+pub use crate::structure::cross_section::{InvalidSection, Section};
 
 /// Default number of equally spaced circumferential evaluation points.
 pub const DEFAULT_SURFACE_POINTS: usize = 16;
@@ -44,90 +45,14 @@ pub const DEFAULT_SURFACE_POINTS: usize = 16;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SectionError {
     /// A section dimension is invalid.
-    #[error("invalid section `{field}` = {value}: must be {requirement}")]
-    InvalidSection {
-        /// Name of the offending field.
-        field: &'static str,
-        /// Offending value \[m\].
-        value: f64,
-        /// Admissible range, human readable.
-        requirement: &'static str,
-    },
+    #[error(transparent)]
+    Section(#[from] InvalidSection),
     /// The number of circumferential points must be ≥ 1.
     #[error("number of circumferential points must be at least 1, got {0}")]
     NoPoints(usize),
     /// Invalid strength-criterion parameters.
     #[error(transparent)]
     Strength(#[from] StrengthError),
-}
-
-/// Circular shaft cross-section \[m\]; `inner_radius = 0` for a solid shaft.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Section {
-    /// Outer radius ro \[m\], finite and > 0.
-    pub outer_radius: f64,
-    /// Inner (bore) radius ri \[m\], 0 ≤ ri < ro.
-    pub inner_radius: f64,
-}
-
-impl Section {
-    /// Validated constructor \[m\].
-    pub fn new(outer_radius: f64, inner_radius: f64) -> Result<Self, SectionError> {
-        let s = Self {
-            outer_radius,
-            inner_radius,
-        };
-        s.validate()?;
-        Ok(s)
-    }
-
-    /// Validated solid section of radius `r` \[m\].
-    pub fn solid(outer_radius: f64) -> Result<Self, SectionError> {
-        Self::new(outer_radius, 0.0)
-    }
-
-    /// Check `ro` finite > 0 and `0 ≤ ri < ro`.
-    pub fn validate(&self) -> Result<(), SectionError> {
-        if !(self.outer_radius.is_finite() && self.outer_radius > 0.0) {
-            return Err(SectionError::InvalidSection {
-                field: "outer_radius",
-                value: self.outer_radius,
-                requirement: "finite and > 0",
-            });
-        }
-        if !(self.inner_radius.is_finite()
-            && self.inner_radius >= 0.0
-            && self.inner_radius < self.outer_radius)
-        {
-            return Err(SectionError::InvalidSection {
-                field: "inner_radius",
-                value: self.inner_radius,
-                requirement: "finite and in [0, outer_radius)",
-            });
-        }
-        Ok(())
-    }
-
-    /// Area A = π(ro² − ri²) \[m²\].
-    pub fn area(&self) -> f64 {
-        std::f64::consts::PI * (self.outer_radius.powi(2) - self.inner_radius.powi(2))
-    }
-
-    /// Second moment of area about a diameter I = π(ro⁴ − ri⁴)/4 \[m⁴\].
-    pub fn second_moment(&self) -> f64 {
-        std::f64::consts::FRAC_PI_4 * (self.outer_radius.powi(4) - self.inner_radius.powi(4))
-    }
-
-    /// Polar moment J = π(ro⁴ − ri⁴)/2 = 2I \[m⁴\].
-    pub fn polar_moment(&self) -> f64 {
-        2.0 * self.second_moment()
-    }
-
-    /// Transverse-shear coefficient k = (ro² + ro·ri + ri²)/(3I) \[1/m²\]: τ_V = k·(V·e_φ) (Jourawski, radial cut).
-    pub fn shear_coefficient(&self) -> f64 {
-        let (ro, ri) = (self.outer_radius, self.inner_radius);
-        (ro * ro + ro * ri + ri * ri) / (3.0 * self.second_moment())
-    }
 }
 
 /// Section resultants on the positive (+x) face of the cut (SI units).
@@ -160,7 +85,7 @@ pub fn stress_at(
     let sx = resultants.n / section.area() - resultants.mz * y / i + resultants.my * z / i;
     let tau_t = resultants.t * radius / section.polar_moment();
     let v_tangent = -resultants.vy * sin + resultants.vz * cos;
-    let tau = tau_t + section.shear_coefficient() * v_tangent;
+    let tau = tau_t + section.transverse_shear_coefficient() * v_tangent;
     let (txy, txz) = (-tau * sin, tau * cos);
     Matrix3::new(sx, txy, txz, txy, 0.0, 0.0, txz, 0.0, 0.0)
 }
@@ -226,7 +151,7 @@ pub fn station_maxima(
     let angles = surface_points(n_angles);
     for &radius in &radii {
         for &angle in &angles {
-            let c = strength::evaluate(&stress_at(section, resultants, radius, angle), params);
+            let c = criteria::evaluate(&stress_at(section, resultants, radius, angle), params);
             let update = |m: &mut CriterionMax, v: f64| {
                 // NaN propagates: once stored, nothing replaces it.
                 if (v > m.value || v.is_nan()) && !m.value.is_nan() {

@@ -13,7 +13,7 @@
 use faer::{Mat, MatRef, Side, c64};
 
 use crate::error::AnalysisError;
-use crate::rotor_model::{NODE_DOF, RotorModel, dof};
+use crate::structure::{NODE_DOF, RotorModel, dof};
 
 /// Relative threshold on ω² below which a mode counts as a rigid-body mode.
 const RIGID_REL: f64 = 1e-12;

@@ -17,7 +17,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::section_stress;
+use super::cross_section::Section;
 use crate::spec::{ElementSpec, Material};
 
 /// 12×12 element matrix.
@@ -25,57 +25,12 @@ pub type Mat12 = SMatrix<f64, 12, 12>;
 /// 6×12 interpolation matrix: rows (ux, uy, uz, θx, θy, θz), columns the element DOFs.
 pub type Shape = SMatrix<f64, 6, 12>;
 
-/// Circular (optionally hollow) cross-section of a shaft element; its area and moments come
-/// from [`section_stress::Section`], which the stress recovery uses (`From` converts).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CircularSection {
-    /// Outer radius [m].
-    pub outer_radius: f64,
-    /// Inner radius [m] (0 = solid).
-    pub inner_radius: f64,
-}
-
-impl CircularSection {
-    /// The same section as a [`section_stress::Section`] (the one home of the area formulas).
-    pub fn stress_section(&self) -> section_stress::Section {
-        section_stress::Section {
-            outer_radius: self.outer_radius,
-            inner_radius: self.inner_radius,
-        }
-    }
-    /// Area A [m²] (from [`section_stress::Section::area`]).
-    pub fn area(&self) -> f64 {
-        self.stress_section().area()
-    }
-    /// Second moment of area I about a diameter [m⁴] (from [`section_stress::Section::second_moment`]).
-    pub fn second_moment(&self) -> f64 {
-        self.stress_section().second_moment()
-    }
-    /// Polar moment of area J = 2I [m⁴].
-    pub fn polar_moment(&self) -> f64 {
-        self.stress_section().polar_moment()
-    }
-    /// Shear coefficient κ of Cowper (J. Appl. Mech. 33, 1966) for a hollow circle,
-    /// m = r_i/r_o: κ = 6(1+ν)(1+m²)² / ((7+6ν)(1+m²)² + (20+12ν)m²); solid: 6(1+ν)/(7+6ν).
-    pub fn shear_coefficient(&self, nu: f64) -> f64 {
-        let m2 = (self.inner_radius / self.outer_radius).powi(2);
-        let s = (1.0 + m2).powi(2);
-        6.0 * (1.0 + nu) * s / ((7.0 + 6.0 * nu) * s + (20.0 + 12.0 * nu) * m2)
-    }
-}
-
-impl From<CircularSection> for section_stress::Section {
-    fn from(s: CircularSection) -> Self {
-        s.stress_section()
-    }
-}
-
 /// A Timoshenko shaft element with its section and material constants (SI).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimoshenkoElement {
     /// Length L [m].
     pub length: f64,
-    pub section: CircularSection,
+    pub section: Section,
     /// Young's modulus E [Pa].
     pub e: f64,
     /// Shear modulus G [Pa].
@@ -143,7 +98,7 @@ const PLANE_XZ_SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
 
 impl TimoshenkoElement {
     pub fn new(spec: &ElementSpec, material: &Material) -> Self {
-        let section = CircularSection {
+        let section = Section {
             outer_radius: spec.outer_radius,
             inner_radius: spec.inner_radius,
         };
@@ -153,7 +108,7 @@ impl TimoshenkoElement {
             e: material.youngs_modulus,
             g: material.shear_modulus(),
             rho: material.rho,
-            kappa: section.shear_coefficient(material.nu),
+            kappa: section.timoshenko_shear_coefficient(material.nu),
         }
     }
 

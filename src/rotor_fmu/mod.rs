@@ -33,18 +33,18 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::eccentric_mass::UnbalanceModel;
 use crate::fmi::variables::*;
 use crate::fmi::{BuildEnv, FmuModel, Inputs, ParameterValues, StepFailure};
-use crate::newmark::NewmarkParams;
-use crate::shaft_stress::{StressMaxima, StressOptions, stress_maxima};
+use crate::gear::eccentric_mass::UnbalanceModel;
 use crate::simulation::{
     Inputs as SimInputs, Outputs, SimState, Simulation, SimulationOptions, StepError,
 };
+use crate::solver::newmark::NewmarkParams;
 use crate::spec::{
     BearingSpec, DiskSpec, GearPairSpec, Material, RotorSpec, StageParams, UnbalanceSpec,
 };
-use crate::strength::UstParams;
+use crate::strength::criteria::UstParams;
+use crate::strength::shaft::{StressMaxima, StressOptions, stress_maxima};
 
 /// rpm → rad/s.
 const RPM: f64 = std::f64::consts::PI / 30.0;

@@ -8,14 +8,14 @@
 //!   N = EA·u′,  Vy = κGA·γy,  Vz = κGA·γz,  T = GJ·θx′,  My = EI·θy′,  Mz = EI·θz′,
 //! with γy = v′ − θz, γz = w′ + θy. All signs are `+`: the element's axial displacement
 //! field is u(x, y, z) = u0 − y·θz + z·θy (dy/dx = θz, dz/dx = −θy), so
-//! εx = u0′ − y·θz′ + z·θy′ and E·εx equals [`section_stress`](crate::section_stress)'s
+//! εx = u0′ − y·θz′ + z·θy′ and E·εx equals [`section_stress`](crate::strength::section)'s
 //! σx = N/A − Mz·y/I + My·z/I term by term; γxy = v′ − θz, γxz = w′ + θy are the section's
 //! mean shear strains (κ: Cowper), and twist u_y = −zθx, u_z = yθx gives T = GJθx′. The
-//! resultants act on the +x face of the cut, as [`section_stress`](crate::section_stress) expects.
+//! resultants act on the +x face of the cut, as [`section_stress`](crate::strength::section) expects.
 //! `tests/shaft_stress.rs` proves the signs: a cantilever bent toward +y (+z) is in tension
 //! on its convex −y (−z) fibre at the root.
 //!
-//! The stress tensor at a point is [`section_stress::stress_at`](crate::section_stress::stress_at): exact axial, bending and
+//! The stress tensor at a point is [`section_stress::stress_at`](crate::strength::section::stress_at): exact axial, bending and
 //! torsion terms; transverse shear by Jourawski's engineering theory (radial cut, uniform
 //! across the wall, tangent to the boundary: 4V/3A at the neutral axis of a solid circle),
 //! not the Saint-Venant elasticity distribution. The criteria (principal stresses, von
@@ -38,10 +38,10 @@
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use crate::rotor_model::{NODE_DOF, RotorModel, global_dof};
-use crate::section_stress::{Resultants, Section, stress_at};
-use crate::strength::{self, Criteria, StrengthError, UstParams};
-use crate::timoshenko::TimoshenkoElement;
+use crate::strength::criteria::{self as criteria, Criteria, StrengthError, UstParams};
+use crate::strength::section::{Resultants, stress_at};
+use crate::structure::timoshenko::TimoshenkoElement;
+use crate::structure::{NODE_DOF, RotorModel, global_dof};
 
 /// Errors of the shaft-stress evaluation; each names the offending field and value.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -81,7 +81,7 @@ impl Default for StressOptions {
     fn default() -> Self {
         StressOptions {
             stations: vec![0.0, 0.5, 1.0],
-            angles: crate::section_stress::DEFAULT_SURFACE_POINTS,
+            angles: crate::strength::section::DEFAULT_SURFACE_POINTS,
             ust: UstParams { b: 0.5, alpha: 1.0 },
         }
     }
@@ -283,7 +283,7 @@ impl StressField {
 /// All criteria \[Pa\] of the shaft-point state `[[σ, τxy, τxz], [τxy, 0, 0], [τxz, 0, 0]]`
 /// (the form of [`stress_at`]; σ, τxy, τxz \[Pa\]): its eigenvalues are exactly σ/2 ± R and 0,
 /// R = √(σ²/4 + τxy² + τxz²) (Mohr's circle; σ1 ≥ 0 = σ2 ≥ σ3), which spares the general
-/// cubic of [`strength::principal_stresses`] (a test compares the two; 4× faster). The
+/// cubic of [`criteria::principal_stresses`] (a test compares the two; 4× faster). The
 /// criteria are `strength`'s functions; a non-finite input gives NaN, as there.
 pub fn shaft_criteria(sigma: f64, txy: f64, txz: f64, params: &UstParams) -> Criteria {
     let half = 0.5 * sigma;
@@ -303,10 +303,10 @@ pub fn shaft_criteria(sigma: f64, txy: f64, txz: f64, params: &UstParams) -> Cri
     };
     Criteria {
         principal: p,
-        von_mises: strength::von_mises(&p),
-        tresca: strength::tresca(&p),
-        twin_shear: strength::twin_shear(&p),
-        unified: strength::unified(&p, params),
+        von_mises: criteria::von_mises(&p),
+        tresca: criteria::tresca(&p),
+        twin_shear: criteria::twin_shear(&p),
+        unified: criteria::unified(&p, params),
     }
 }
 
@@ -332,7 +332,7 @@ fn for_each_point(
             (shaft, first_node, x0) = (placed.shaft, placed.node, 0.0);
         }
         let el = &placed.element;
-        let section = Section::from(el.section);
+        let section = el.section;
         let local = element_displacements(q, placed.node);
         let inner = (section.inner_radius > 0.0).then_some(section.inner_radius);
         for &station in &options.stations {

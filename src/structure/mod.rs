@@ -10,16 +10,24 @@
 //!   M q̈ + (C + Ω·G) q̇ + K q = F,
 //! with Ω the driver speed [rad/s]; G already carries each shaft's signed speed ratio.
 
+pub mod bearing;
+pub mod cross_section;
+pub mod disk;
+pub mod load_coupling;
+pub mod modal;
+pub mod rayleigh;
+pub mod timoshenko;
+
 use faer::Mat;
 use nalgebra::SMatrix;
 
-use crate::bearing::{axial_stop_matrices, bearing_matrices};
-use crate::disk::Disk;
 use crate::error::SpecError;
-use crate::gear_mesh::GearMesh;
-use crate::load_coupling::load_coupling_matrices;
+use crate::gear::mesh::GearMesh;
 use crate::spec::RotorSpec;
-use crate::timoshenko::TimoshenkoElement;
+use bearing::{axial_stop_matrices, bearing_matrices};
+use disk::Disk;
+use load_coupling::load_coupling_matrices;
+use timoshenko::TimoshenkoElement;
 
 /// Number of DOF per node.
 pub const NODE_DOF: usize = 6;

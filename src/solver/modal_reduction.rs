@@ -21,9 +21,9 @@
 
 use nalgebra::{DMatrix, SymmetricEigen};
 
-use crate::banded::{BlockBand, BlockBandLu};
 use crate::error::AnalysisError;
-use crate::kernels::{axpy, dot};
+use crate::solver::banded::{BlockBand, BlockBandLu};
+use crate::solver::kernels::{axpy, dot};
 
 /// Shift σ of the factorized operator K_ref − σ M0 [rad²/s²]: −(2π · 1 Hz)², so that rigid
 /// modes (e.g. a free torsion) do not make it singular.

@@ -23,7 +23,7 @@
 //! `x = s − y tan βb` on the plane of action (x along the path of contact from
 //! A, 0 ≤ x ≤ gα; y axial, 0 ≤ y ≤ b), with `s_k(p) = pbt (p/2π + k)`.
 
-use crate::gear_geometry::GearGeometry;
+use crate::gear::geometry::GearGeometry;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use thiserror::Error;
