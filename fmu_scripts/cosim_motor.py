@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Co-simulation of the DC motor FMU (DcMotorPI) driving the rotor FMU (HelicalGearRotor).
 
-Run:  .venv/bin/python fmu_scripts/cosim_motor.py [--short] [--out out/cosim]
-(after bash fmu_scripts/build_fmu.sh and bash fmu_scripts/build_motor_fmu.sh).
+Run:  .venv/bin/python -m fmu_scripts.cosim_motor [--short] [--out out/cosim]
+from the repository root (builds target/fmu/HelicalGearRotor.fmu and DcMotorPI.fmu when
+missing; $HGR_FMU selects another rotor FMU).
 
 Fixed communication step h (default 1e-4 s), Jacobi exchange at every step:
   motor.torque            -> rotor.input_torque   [N.m]   drive torque on shaft 1
@@ -27,18 +28,17 @@ Plots and summary.json go to --out.
 
 import argparse
 import json
-import math
 import pathlib
-import shutil
 import sys
-import tempfile
 import time
 
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-Z1, Z2 = 17, 60
-T_NOM, N_NOM = 126.0, 10000.0
+from fmu_scripts.hgr.fmu import ROOT, Unpacked, motor_fmu, rotor_fmu
+from fmu_scripts.hgr.variables import SPEED_RPM as N_NOM
+from fmu_scripts.hgr.variables import TORQUE as T_NOM
+from fmu_scripts.hgr.variables import Z1, Z2
+
 CRITICAL_RPM = (863.0, 1220.0, 1750.0)
 
 
@@ -56,19 +56,6 @@ def setpoint(points, t):
 
 def process_load(n_rpm, t, sc):
     return T_NOM * (n_rpm / N_NOM) ** 2 + (sc["step"] if t >= sc["step_time"] else 0.0)
-
-
-def open_fmu(path, name, tmpdirs):
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-    md = read_model_description(path)
-    d = tempfile.mkdtemp(prefix=f"cosim_{name}_")
-    tmpdirs.append(d)
-    extract(path, d)
-    s = FMU2Slave(guid=md.guid, unzipDirectory=d,
-                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    return s, vr
 
 
 def moving(x, t, half):
@@ -91,63 +78,63 @@ def orbit_amplitude(t, y, z, speed_rpm):
     return r, env
 
 
-def run_cosim(short=False, h=1e-4, rotor_fmu=None, motor_fmu=None, progress=True):
-    rotor_fmu = str(rotor_fmu or ROOT / "target/fmu/HelicalGearRotor.fmu")
-    motor_fmu = str(motor_fmu or ROOT / "target/fmu/DcMotorPI.fmu")
+def run_cosim(short=False, h=1e-4, rotor_path=None, motor_path=None, progress=True):
+    """The scenario with communication step h [s]; the FMUs default to hgr.fmu's
+    rotor_fmu() and motor_fmu(). Returns the recorded signals, the summary and the plots'
+    orbit data."""
     sc = scenario(short)
-    tmpdirs = []
-    rotor, rv = open_fmu(rotor_fmu, "rotor", tmpdirs)
-    motor, mv = open_fmu(motor_fmu, "motor", tmpdirs)
-    n_steps = int(round(sc["t_end"] / h))
-    keys = ["t", "setpoint", "speed", "torque", "current", "voltage", "load",
-            "gear1_y", "gear1_z", "output_torque", "stress"]
-    rec = {k: np.empty(n_steps + 1) for k in keys}
-    wall = time.time()
-    try:
-        for s in (rotor, motor):
-            s.instantiate()
-            s.setupExperiment(startTime=0.0, stopTime=sc["t_end"])
-            s.enterInitializationMode()
-        n0 = setpoint(sc["points"], 0.0)
-        # The internal step is fixed for the whole run-up (auto would use the start speed).
-        rotor.setReal([rv["solver.dt"], rv["input_speed"], rv["input_torque"]],
-                      [1.7647e-5, n0, 0.0])
-        motor.setReal([mv["speed_start"], mv["speed_setpoint"], mv["load_torque"]],
-                      [n0, n0, process_load(n0, 0.0, sc)])
-        for s in (rotor, motor):
-            s.exitInitializationMode()
-        m_out = [mv["torque"], mv["speed"], mv["current"], mv["voltage"]]
-        r_out = [rv["gear1.y"], rv["gear1.z"], rv["output_torque"], rv["stress.von_mises_max"]]
-        for k in range(n_steps + 1):
-            t = k * h
-            torque, speed, current, voltage = motor.getReal(m_out)
-            y, z, out_t, stress = rotor.getReal(r_out)
-            sp = setpoint(sc["points"], t)
-            load = process_load(speed, t, sc)
-            for key, v in zip(keys, [t, sp, speed, torque, current, voltage, load, y, z,
-                                     out_t, stress]):
-                rec[key][k] = v
-            if k == n_steps:
-                break
-            rotor.setReal([rv["input_torque"], rv["input_speed"]], [torque, speed])
-            motor.setReal([mv["speed_setpoint"], mv["load_torque"]], [sp, load])
-            rotor.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-            motor.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-            if progress and k % 2000 == 0:
-                print(f"  t = {t:.2f} s  n = {speed:7.1f} rpm  T = {torque:6.1f} N.m",
-                      flush=True)
-        for s in (rotor, motor):
-            s.terminate()
-            s.freeInstance()
-    finally:
-        for d in tmpdirs:
-            shutil.rmtree(d, ignore_errors=True)
-    rec["wall_s"] = time.time() - wall
+    with Unpacked(rotor_path or rotor_fmu()) as ru, Unpacked(motor_path or motor_fmu()) as mu, \
+            ru.instance("rotor") as rotor, mu.instance("motor") as motor:
+        rec = _run(rotor, ru.vr, motor, mu.vr, sc, h, progress)
     rec["scenario"] = sc
     rec["short"] = short
     r, env = orbit_amplitude(rec["t"], rec["gear1_y"], rec["gear1_z"], rec["speed"])
     rec["orbit"], rec["orbit_env"] = r, env
     rec["summary"] = summarize(rec)
+    return rec
+
+
+def _run(rotor, rv, motor, mv, sc, h, progress):
+    """The master loop of scenario sc over two instantiated FMUs (value references rv, mv
+    by name); returns the recorded signals and the wall time [s]."""
+    n_steps = int(round(sc["t_end"] / h))
+    keys = ["t", "setpoint", "speed", "torque", "current", "voltage", "load",
+            "gear1_y", "gear1_z", "output_torque", "stress"]
+    rec = {k: np.empty(n_steps + 1) for k in keys}
+    wall = time.time()
+    for s in (rotor, motor):
+        s.setupExperiment(startTime=0.0, stopTime=sc["t_end"])
+        s.enterInitializationMode()
+    n0 = setpoint(sc["points"], 0.0)
+    # The internal step is fixed for the whole run-up (auto would use the start speed).
+    rotor.setReal([rv["solver.dt"], rv["input_speed"], rv["input_torque"]],
+                  [1.7647e-5, n0, 0.0])
+    motor.setReal([mv["speed_start"], mv["speed_setpoint"], mv["load_torque"]],
+                  [n0, n0, process_load(n0, 0.0, sc)])
+    for s in (rotor, motor):
+        s.exitInitializationMode()
+    m_out = [mv["torque"], mv["speed"], mv["current"], mv["voltage"]]
+    r_out = [rv["gear1.y"], rv["gear1.z"], rv["output_torque"], rv["stress.von_mises_max"]]
+    for k in range(n_steps + 1):
+        t = k * h
+        torque, speed, current, voltage = motor.getReal(m_out)
+        y, z, out_t, stress = rotor.getReal(r_out)
+        sp = setpoint(sc["points"], t)
+        load = process_load(speed, t, sc)
+        for key, v in zip(keys, [t, sp, speed, torque, current, voltage, load, y, z,
+                                 out_t, stress]):
+            rec[key][k] = v
+        if k == n_steps:
+            break
+        rotor.setReal([rv["input_torque"], rv["input_speed"]], [torque, speed])
+        motor.setReal([mv["speed_setpoint"], mv["load_torque"]], [sp, load])
+        rotor.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        motor.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        if progress and k % 2000 == 0:
+            print(f"  t = {t:.2f} s  n = {speed:7.1f} rpm  T = {torque:6.1f} N.m", flush=True)
+    for s in (rotor, motor):
+        s.terminate()
+    rec["wall_s"] = time.time() - wall
     return rec
 
 
@@ -235,8 +222,10 @@ def main(argv=None):
     ap.add_argument("--short", action="store_true", help="1.6 s run-up to 2500 rpm (CI)")
     ap.add_argument("--dt", type=float, default=1e-4, help="communication step [s]")
     ap.add_argument("--out", default=str(ROOT / "out/cosim"))
-    ap.add_argument("--rotor", help="rotor FMU (default target/fmu/HelicalGearRotor.fmu)")
-    ap.add_argument("--motor", help="motor FMU (default target/fmu/DcMotorPI.fmu)")
+    ap.add_argument("--rotor", help="rotor FMU (default $HGR_FMU, else "
+                    "target/fmu/HelicalGearRotor.fmu, built when missing)")
+    ap.add_argument("--motor", help="motor FMU (default target/fmu/DcMotorPI.fmu, built "
+                    "when missing)")
     ap.add_argument("--no-plots", action="store_true")
     a = ap.parse_args(argv)
     rec = run_cosim(a.short, a.dt, a.rotor, a.motor)

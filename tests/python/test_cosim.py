@@ -1,43 +1,25 @@
 """The DC motor FMU alone and the motor-rotor co-simulation (fmu_scripts/cosim_motor.py).
 
-Run: bash fmu_scripts/test_python.sh (builds both FMUs), or after
-     bash fmu_scripts/build_fmu.sh && bash fmu_scripts/build_motor_fmu.sh:
-     .venv/bin/python -m pytest tests/python/test_cosim.py
+Run: bash fmu_scripts/test_python.sh (builds both FMUs), or from the repository root
+     .venv/bin/python -m pytest tests/python/test_cosim.py (conftest.py builds them if missing)
 """
-
-import pathlib
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "fmu_scripts"))
-import cosim_motor  # noqa: E402
+from fmu_scripts import cosim_motor
 
-MOTOR = ROOT / "target/fmu/DcMotorPI.fmu"
-ROTOR = ROOT / "target/fmu/HelicalGearRotor.fmu"
 FORWARD_CRITICAL_RPM = 1750.0  # first forward lateral 1X critical (out/critical_speeds.csv)
 
 
-@pytest.fixture(scope="module")
-def fmus():
-    if not MOTOR.exists():
-        subprocess.run(["bash", str(ROOT / "fmu_scripts/build_motor_fmu.sh")], check=True)
-    if not ROTOR.exists():
-        subprocess.run(["bash", str(ROOT / "fmu_scripts/build_fmu.sh")], check=True)
-    return str(ROTOR), str(MOTOR)
+def test_motor_fmu_validates(motor_path):
+    assert validate_fmu(motor_path) == []
 
 
-def test_motor_fmu_validates(fmus):
-    assert validate_fmu(fmus[1]) == []
-
-
-def test_motor_fmu_reaches_its_setpoint_under_load(fmus):
-    r = simulate_fmu(fmus[1], stop_time=1.0, output_interval=1e-3,
+def test_motor_fmu_reaches_its_setpoint_under_load(motor_path):
+    r = simulate_fmu(motor_path, stop_time=1.0, output_interval=1e-3,
                      start_values={"speed_setpoint": 3000.0, "load_torque": 50.0},
                      output=["speed", "torque", "current", "voltage"])
     assert abs(r["speed"][-1] - 3000.0) < 3.0
@@ -47,8 +29,8 @@ def test_motor_fmu_reaches_its_setpoint_under_load(fmus):
 
 
 @pytest.fixture(scope="module")
-def short_run(fmus):
-    return cosim_motor.run_cosim(short=True, rotor_fmu=fmus[0], motor_fmu=fmus[1],
+def short_run(fmu_path, motor_path):
+    return cosim_motor.run_cosim(short=True, rotor_path=fmu_path, motor_path=motor_path,
                                  progress=False)
 
 

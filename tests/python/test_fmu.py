@@ -1,47 +1,21 @@
 """The packaged FMU as an FMI master sees it, through FMPy.
 
 Run: bash fmu_scripts/test_python.sh (venv, FMU build, pytest), or
-     bash fmu_scripts/build_fmu.sh && .venv/bin/python -m pytest tests/python
-(the fixture builds the FMU when it is missing; HGR_FMU=path selects another one).
+     .venv/bin/python -m pytest tests/python (from the repository root)
+(conftest.py builds the FMU when it is missing; HGR_FMU=path selects another one).
 The first tests check FMI behaviour, the later ones the paper case's physics.
 """
 
 import math
-import os
 import pathlib
-import shutil
-import subprocess
-import tempfile
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Slave
+from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
 # The paper case: 126 N.m at 10,000 rpm, z1 = 17, z2 = 60.
 TORQUE, SPEED, Z1, Z2 = 126.0, 10000.0, 17, 60
-
-
-@pytest.fixture(scope="session")
-def fmu_path():
-    path = pathlib.Path(os.environ.get("HGR_FMU", ROOT / "target/fmu/HelicalGearRotor.fmu"))
-    if not path.exists():
-        subprocess.run(["bash", str(ROOT / "fmu_scripts/build_fmu.sh")], check=True)
-    return str(path)
-
-
-@pytest.fixture(scope="session")
-def unpacked(fmu_path):
-    d = tempfile.mkdtemp(prefix="hgr_fmu_")
-    extract(fmu_path, d)
-    yield d, read_model_description(fmu_path)
-    shutil.rmtree(d, ignore_errors=True)
-
-
-def vrs(md):
-    return {v.name: v.valueReference for v in md.modelVariables}
 
 
 def outputs(md):
@@ -50,15 +24,8 @@ def outputs(md):
 
 def slave(unpacked, name, reals=None, integers=None, strings=None, initialize=True):
     """An instance with parameters set before initialization."""
-    d, md = unpacked
-    v = vrs(md)
-    s = FMU2Slave(
-        guid=md.guid,
-        unzipDirectory=d,
-        modelIdentifier=md.coSimulation.modelIdentifier,
-        instanceName=name,
-    )
-    s.instantiate()
+    v = unpacked.vr
+    s = unpacked.instance(name)
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     for setter, values in ((s.setReal, reals), (s.setInteger, integers), (s.setString, strings)):
@@ -74,7 +41,7 @@ def test_validate_reports_no_problems(fmu_path):
 
 
 def test_model_description_capabilities(unpacked):
-    d, md = unpacked
+    md = unpacked.md
     cs = md.coSimulation
     assert md.modelName == "HelicalGearRotor"
     assert cs.modelIdentifier == "HelicalGearRotor"
@@ -84,12 +51,12 @@ def test_model_description_capabilities(unpacked):
     assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
     assert cs.canNotUseMemoryManagementFunctions
     assert md.modelExchange is None
-    names = vrs(md)
+    names = unpacked.vr
     for n in ["input_torque", "input_speed", "gear1.theta_z", "bearing4.Fz", "stress.safety_factor",
               "output_torque", "modal.f10", "solver.dt", "model.config"]:
         assert n in names
-    assert (pathlib.Path(d) / "resources/paper_case.json").is_file()
-    assert (pathlib.Path(d) / "documentation/index.html").is_file()
+    assert (pathlib.Path(unpacked.dir) / "resources/paper_case.json").is_file()
+    assert (pathlib.Path(unpacked.dir) / "documentation/index.html").is_file()
 
 
 def ripple(t):
@@ -143,9 +110,8 @@ def test_simulate_with_start_values(fmu_path):
 def test_input_derivatives_ramp_the_input_within_a_step(unpacked):
     # (FMPy 0.3.32's simulate_fmu(set_input_derivatives=True) assumes 9 inputs, so the
     # derivatives are set by hand here.)
-    _, md = unpacked
-    v = vrs(md)
-    outs = outputs(md)
+    v = unpacked.vr
+    outs = outputs(unpacked.md)
     ramped, held = slave(unpacked, "ramped"), slave(unpacked, "held")
     t, h = 0.0, 1e-4
     for _ in range(5):
@@ -163,8 +129,7 @@ def test_input_derivatives_ramp_the_input_within_a_step(unpacked):
 
 
 def test_calculated_parameters(unpacked):
-    _, md = unpacked
-    v = vrs(md)
+    v = unpacked.vr
     s = slave(unpacked, "calc")
     fm, eps_a, eps_b, k_mean = s.getReal([v["mesh.frequency"], v["mesh.contact_ratio"],
                                           v["mesh.overlap_ratio"], v["mesh.stiffness_mean"]])
@@ -177,10 +142,10 @@ def test_calculated_parameters(unpacked):
     s.freeInstance()
 
 
-def run(s, md, t0, steps):
+def run(s, unpacked, t0, steps):
     """Variable step sizes; returns outputs after each step."""
-    v = vrs(md)
-    outs = outputs(md)
+    v = unpacked.vr
+    outs = outputs(unpacked.md)
     rows, t = [], t0
     for h in steps:
         s.setReal([v["input_torque"]], [126.0 + 30.0 * np.sin(300.0 * t)])
@@ -194,9 +159,8 @@ STEPS = [1e-4, 5e-5, 2e-4, 1.5e-4, 1e-4, 3e-5, 7e-5, 1e-4]
 
 
 def test_variable_step_sizes_land_on_the_communication_points(unpacked):
-    _, md = unpacked
     s = slave(unpacked, "var")
-    rows, t = run(s, md, 0.0, STEPS)
+    rows, t = run(s, unpacked, 0.0, STEPS)
     assert all(all(math.isfinite(x) for x in r) for r in rows)
     status = s.getRealStatus(2)  # fmi2LastSuccessfulTime
     assert math.isclose(status, t, rel_tol=0, abs_tol=1e-15)
@@ -205,20 +169,19 @@ def test_variable_step_sizes_land_on_the_communication_points(unpacked):
 
 
 def test_state_set_and_serialize_continue_bit_identically(unpacked):
-    _, md = unpacked
     s = slave(unpacked, "a")
-    _, t = run(s, md, 0.0, STEPS)
+    _, t = run(s, unpacked, 0.0, STEPS)
     state = s.getFMUstate()
     blob = s.serializeFMUstate(state)
-    reference, _ = run(s, md, t, STEPS)
+    reference, _ = run(s, unpacked, t, STEPS)
 
     s.setFMUstate(state)
-    again, _ = run(s, md, t, STEPS)
+    again, _ = run(s, unpacked, t, STEPS)
     assert again == reference  # bit-identical floats
 
     restored = s.deSerializeFMUstate(blob)
     s.setFMUstate(restored)
-    from_bytes, _ = run(s, md, t, STEPS)
+    from_bytes, _ = run(s, unpacked, t, STEPS)
     assert from_bytes == reference
     s.freeFMUstate(state)
     s.freeFMUstate(restored)
@@ -227,7 +190,7 @@ def test_state_set_and_serialize_continue_bit_identically(unpacked):
     b = slave(unpacked, "b")
     st = b.deSerializeFMUstate(blob)
     b.setFMUstate(st)
-    other, _ = run(b, md, t, STEPS)
+    other, _ = run(b, unpacked, t, STEPS)
     assert other == reference
     b.freeFMUstate(st)
     for x in (s, b):
@@ -236,8 +199,7 @@ def test_state_set_and_serialize_continue_bit_identically(unpacked):
 
 
 def test_two_instances_with_different_parameters_are_independent(unpacked):
-    _, md = unpacked
-    v = vrs(md)
+    md, v = unpacked.md, unpacked.vr
     a = slave(unpacked, "a", reals={"shaft.radius": 0.02, "input_speed": 8000.0})
     b = slave(unpacked, "b")
     t = 0.0
@@ -259,11 +221,10 @@ def test_two_instances_with_different_parameters_are_independent(unpacked):
 
 
 def test_model_config_paper_case_from_the_resources_equals_the_parameters(unpacked):
-    _, md = unpacked
     a = slave(unpacked, "params")
     b = slave(unpacked, "config", strings={"model.config": "paper_case.json"})
-    ra, _ = run(a, md, 0.0, STEPS)
-    rb, _ = run(b, md, 0.0, STEPS)
+    ra, _ = run(a, unpacked, 0.0, STEPS)
+    rb, _ = run(b, unpacked, 0.0, STEPS)
     assert ra == rb
     for x in (a, b):
         x.terminate()
@@ -271,8 +232,7 @@ def test_model_config_paper_case_from_the_resources_equals_the_parameters(unpack
 
 
 def test_bad_parameter_is_an_error_at_initialization_and_recoverable(unpacked):
-    _, md = unpacked
-    v = vrs(md)
+    v = unpacked.vr
     s = slave(unpacked, "bad", reals={"shaft.radius": -0.01}, initialize=False)
     with pytest.raises(Exception):
         s.exitInitializationMode()
@@ -284,9 +244,7 @@ def test_bad_parameter_is_an_error_at_initialization_and_recoverable(unpacked):
 
 
 def test_illegal_call_is_an_error(unpacked):
-    d, md = unpacked
-    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="HelicalGearRotor", instanceName="x")
-    s.instantiate()
+    s = unpacked.instance("x")
     with pytest.raises(Exception):
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-4)
     s.freeInstance()
@@ -296,8 +254,7 @@ def test_modal_reduction_follows_the_full_model_and_round_trips(unpacked):
     """solver.reduction = 40 against the full model over 0.03 s of the paper case, its
     state through serialize/deserialize, and 128 elements per shaft (the cap: 130 is
     refused)."""
-    _, md = unpacked
-    v = vrs(md)
+    v = unpacked.vr
     names = ["gear1.y", "gear1.z", "mesh.force", "stress.von_mises_max"]
     refs = [v[n] for n in names]
     full = slave(unpacked, "full")
@@ -313,11 +270,11 @@ def test_modal_reduction_follows_the_full_model_and_round_trips(unpacked):
 
     state = red.getFMUstate()
     blob = red.serializeFMUstate(state)
-    reference, t = run(red, md, 0.03, STEPS)
+    reference, t = run(red, unpacked, 0.03, STEPS)
     fresh = slave(unpacked, "fresh", integers={"solver.reduction": 40})
     st = fresh.deSerializeFMUstate(blob)
     fresh.setFMUstate(st)
-    again, _ = run(fresh, md, 0.03, STEPS)
+    again, _ = run(fresh, unpacked, 0.03, STEPS)
     assert again == reference  # bit-identical floats
     fresh.freeFMUstate(st)
     red.freeFMUstate(state)

@@ -1,0 +1,5 @@
+"""Helpers shared by the FMU scripts and tests/python:
+
+fmu        repository and FMU paths, building the FMUs, unpacking, instances with a log
+variables  FMU variable names (gear-1 outputs, mesh, stresses, calculated parameters)
+"""
