@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
 """Parameter studies of HelicalGearRotor.fmu on Dask: speed sweeps and Monte Carlo.
 
-    .venv/bin/python fmu_scripts/sweep.py fmu_scripts/studies/speed_sweep.yaml
-    .venv/bin/python fmu_scripts/sweep.py STUDY.yaml --scheduler tcp://host:8786
-    .venv/bin/python fmu_scripts/sweep.py STUDY.yaml --serial      # no Dask, same cases
+    .venv/bin/python -m fmu_scripts.sweep fmu_scripts/studies/speed_sweep.yaml
+    .venv/bin/python -m fmu_scripts.sweep STUDY.yaml --scheduler tcp://host:8786
+    .venv/bin/python -m fmu_scripts.sweep STUDY.yaml --serial      # no Dask, same cases
+(from the repository root).
 
 A study is a YAML (or JSON) file: parameters with ranges or distributions, the design
 (grid or random samples), the horizon and the summaries (see README "Parameter studies").
 Each case runs one FMU instance through FMPy inside a Dask task (a LocalCluster with one
 single-threaded worker per core unless --scheduler is given); the FMU file itself is
-scattered to the workers, so any cluster that has this module's dependencies can run it.
+scattered to the workers and, on an existing cluster, this package is uploaded to them as
+a zip, so any cluster that has the dependencies of fmu_scripts/requirements.txt can run it.
 Results: one Parquet row per case (status "ok" or "failed", with the exception and the
 FMU's log for failed ones) in OUT/results.parquet; rerunning skips the cases already there
 with status "ok" (by case key, a hash of the case's start values and simulation settings).
@@ -22,13 +24,11 @@ from __future__ import annotations
 import argparse
 import atexit
 import hashlib
-import io
 import itertools
 import json
 import math
 import os
 import pathlib
-import shutil
 import sys
 import tempfile
 import threading
@@ -37,11 +37,10 @@ import zipfile
 
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-DEFAULT_FMU = ROOT / "target/fmu/HelicalGearRotor.fmu"
+from fmu_scripts.hgr.fmu import ROOT, Unpacked, rotor_fmu
+from fmu_scripts.hgr.spectrum import line_phasors
+from fmu_scripts.hgr.variables import SAFETY, STRESS
 
-STRESS = ["stress.von_mises_max", "stress.twin_shear_max", "stress.unified_max", "stress.tresca_max"]
-SAFETY = "stress.safety_factor"
 DEFAULT_SIGNALS = ["gear1.y", "gear1.z"]
 DEFAULT_LINES = {"1X": 1.0, "mesh": "mesh"}
 META = ["case_id", "case_key", "status", "error", "log"]
@@ -207,21 +206,16 @@ def make_cases(study: dict) -> list[dict]:
 
 _UNPACKED: dict = {}
 _LOCK = threading.Lock()
-_STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
 EXECUTED = []  # case keys run by run_case in this process (the tests count them)
 
 
-def _unpack(fmu_bytes: bytes):
-    """The FMU unzipped once per process (keyed by content hash) and its model description."""
+def _unpack(fmu_bytes: bytes) -> Unpacked:
+    """The FMU unpacked once per process (keyed by content hash), removed at exit."""
     digest = hashlib.sha256(fmu_bytes).hexdigest()[:16]
     with _LOCK:
         if digest not in _UNPACKED:
-            from fmpy import read_model_description
-
-            d = tempfile.mkdtemp(prefix=f"hgr_sweep_{digest}_")
-            zipfile.ZipFile(io.BytesIO(fmu_bytes)).extractall(d)
-            atexit.register(shutil.rmtree, d, True)
-            _UNPACKED[digest] = (d, read_model_description(d))
+            _UNPACKED[digest] = Unpacked(fmu_bytes)
+            atexit.register(_UNPACKED[digest].close)
         return _UNPACKED[digest]
 
 
@@ -229,22 +223,9 @@ def _dyn(x):
     return x - np.mean(x)
 
 
-def line_amplitude(x, dt, f):
-    """Amplitude of the spectral line at f [Hz] of x (Hann window, amplitude-corrected,
-    the largest bin within +-1 bin of f); NaN above Nyquist or below one bin."""
-    n = len(x)
-    if n < 4 or not (0 < f < 0.5 / dt):
-        return float("nan")
-    w = np.hanning(n)
-    spec = np.abs(np.fft.rfft(_dyn(x) * w)) * 2.0 / np.sum(w)
-    df = 1.0 / (n * dt)
-    k = int(round(f / df))
-    if k < 1:
-        return float("nan")
-    return float(np.max(spec[max(k - 1, 1):min(k + 2, len(spec))]))
-
-
 def summarize(res, study_settings, values, mesh_frequency):
+    """The summary columns of one case (README "Parameter studies") over t >= settle: res
+    is fmpy's result, values the case's start values, mesh_frequency [Hz] the FMU's."""
     t = res["time"]
     steady = t >= study_settings["settle"] - 1e-12
     out = {}
@@ -264,11 +245,17 @@ def summarize(res, study_settings, values, mesh_frequency):
         out[f"{name}.rms"] = float(np.sqrt(np.mean(_dyn(x) ** 2)))
     speed = abs(float(values.get("input_speed", 10000.0)))
     dt = study_settings["output_interval"]
-    for label, line in study_settings["spectral"]["lines"].items():
-        f = mesh_frequency if line == "mesh" else float(_num(line)) * speed / 60.0
-        out[f"line.{label}.freq"] = float(f)
-        for sig in study_settings["spectral"]["signals"]:
-            out[f"line.{label}.{sig}"] = line_amplitude(res[sig][steady], dt, f)
+    lines = study_settings["spectral"]["lines"]
+    freqs = {label: float(mesh_frequency if line == "mesh" else float(_num(line)) * speed / 60.0)
+             for label, line in lines.items()}
+    signals = study_settings["spectral"]["signals"]
+    distinct = sorted(set(freqs.values()))  # the study's lines, fitted together; NaN above Nyquist
+    amps = {sig: dict(zip(distinct, np.abs(line_phasors(res[sig][steady], dt, distinct))))
+            for sig in signals}
+    for label, f in freqs.items():
+        out[f"line.{label}.freq"] = f
+        for sig in signals:
+            out[f"line.{label}.{sig}"] = float(amps[sig][f])
     return out
 
 
@@ -281,41 +268,27 @@ def _typed(md, values):
 def run_case(fmu_bytes: bytes, case: dict, settings: dict) -> dict:
     """Simulate one case and summarize it; never raises: a failure is a row with
     status "failed", the exception message and the FMU's log."""
-    from fmpy import simulate_fmu
-    from fmpy.simulation import instantiate_fmu
-
     EXECUTED.append(case["case_key"])
     row = {"case_id": case["case_id"], "case_key": case["case_key"], "status": "ok",
            "error": None, "log": None} | dict(case["values"])
-    log = []
-
-    def logger(env, instance, status, category, message):
-        cat = category.decode(errors="replace") if category else ""
-        msg = message.decode(errors="replace") if message else ""
-        log.append(f"[{_STATUS.get(status, status)}] {cat}: {msg}")
-
     fmu = None
     try:
-        unzipdir, md = _unpack(fmu_bytes)
-        fmu = instantiate_fmu(unzipdir, md, "CoSimulation", logger=logger)
+        unpacked = _unpack(fmu_bytes)
         outputs = ["gear1.y", "gear1.z", *STRESS, SAFETY, "mesh.frequency"]
         outputs += [o for o in settings["outputs"] + settings["spectral"]["signals"] if o not in outputs]
-        res = simulate_fmu(unzipdir, fmi_type="CoSimulation", model_description=md, fmu_instance=fmu,
-                           stop_time=settings["horizon"], output_interval=settings["output_interval"],
-                           start_values=_typed(md, case["values"]), output=outputs)
+        with unpacked.instance(f"case-{case['case_id']}") as fmu:
+            res = unpacked.simulate(fmu, stop_time=settings["horizon"],
+                                    output_interval=settings["output_interval"],
+                                    start_values=_typed(unpacked.md, case["values"]),
+                                    output=outputs)
         row |= summarize(res, settings, case["values"], float(res["mesh.frequency"][0]))
     except Exception as e:  # noqa: BLE001 - every failure becomes a reported row
         row["status"] = "failed"
         # The FMU's own reason (e.g. "shaft.radius = -1: must be positive") is in its log.
-        why = [m.split(": ", 1)[-1] for m in log if m.startswith(("[Error]", "[Fatal]", "[Discard]"))]
+        why = fmu.errors() if fmu is not None else []
         row["error"] = f"{type(e).__name__}: {e}" + (f" -- {why[-1]}" if why else "")
-    finally:
-        if fmu is not None:
-            try:
-                fmu.freeInstance()
-            except Exception:  # noqa: BLE001
-                pass
-    row["log"] = "\n".join(log) if log else None
+    if fmu is not None and fmu.log:
+        row["log"] = "\n".join(fmu.log)
     return row
 
 
@@ -358,10 +331,11 @@ def write_results(path, rows):
 # Running a study
 # ---------------------------------------------------------------------------------------
 
-def run_study(study, fmu_path=DEFAULT_FMU, out=None, client=None, serial=False,
+def run_study(study, fmu_path=None, out=None, client=None, serial=False,
               scheduler=None, workers=None, progress=True, save_every=5.0):
     """Runs the study's cases not yet in OUT/results.parquet with status ok.
 
+    fmu_path: the FMU, by default hgr.fmu.rotor_fmu() ($HGR_FMU or the built one).
     client: an existing dask.distributed Client; else scheduler (address), else a new
     LocalCluster (workers = cores, one thread each), else (serial=True) this process.
     Returns (DataFrame of all rows, list of executed case keys)."""
@@ -386,7 +360,7 @@ def run_study(study, fmu_path=DEFAULT_FMU, out=None, client=None, serial=False,
         rows[k]["case_id"] = ids[k]
     print(f"{study['name']}: {len(cases)} cases, {len(cases) - len(todo)} already done, "
           f"{len(todo)} to run", flush=True)
-    fmu_bytes = pathlib.Path(fmu_path).read_bytes()
+    fmu_bytes = pathlib.Path(fmu_path or rotor_fmu()).read_bytes()
     executed = [c["case_key"] for c in todo]
     bar = _bar(len(todo), progress)
     last = time.monotonic()
@@ -442,6 +416,16 @@ def _bar(n, enabled):
     return tqdm(total=n, unit="case", disable=not enabled, file=sys.stderr, dynamic_ncols=True)
 
 
+def _package_zip(directory):
+    """The Python files of fmu_scripts zipped into directory/fmu_scripts.zip: uploaded to
+    an existing cluster's workers, whose tasks import run_case as fmu_scripts.sweep."""
+    path = pathlib.Path(directory) / "fmu_scripts.zip"
+    with zipfile.ZipFile(path, "w") as zf:
+        for f in sorted((ROOT / "fmu_scripts").rglob("*.py")):
+            zf.write(f, f.relative_to(ROOT))
+    return path
+
+
 def _run_dask(todo, settings, fmu_bytes, done, client, scheduler, workers):
     from dask.distributed import Client, LocalCluster, as_completed
 
@@ -451,7 +435,8 @@ def _run_dask(todo, settings, fmu_bytes, done, client, scheduler, workers):
         if client is None:
             if scheduler:
                 client = own_client = Client(scheduler)
-                client.upload_file(__file__)  # the workers import this module by name
+                with tempfile.TemporaryDirectory() as d:
+                    client.upload_file(str(_package_zip(d)))
             else:
                 own_cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1,
                                            threads_per_worker=1, processes=True,
@@ -540,7 +525,8 @@ def plot(df, study, out):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("study", help="study file (.yaml/.yml/.json)")
-    ap.add_argument("--fmu", default=str(DEFAULT_FMU), help="the FMU (default: %(default)s)")
+    ap.add_argument("--fmu", help="the FMU (default: $HGR_FMU, else "
+                    "target/fmu/HelicalGearRotor.fmu, built when missing)")
     ap.add_argument("--out", help="output directory (default: out/sweep/<study name>)")
     ap.add_argument("--scheduler", help="address of an existing dask scheduler (tcp://host:8786)")
     ap.add_argument("--workers", type=int, help="LocalCluster workers (default: cores)")
@@ -550,9 +536,10 @@ def main(argv=None):
     a = ap.parse_args(argv)
     study = load_study(a.study)
     out = pathlib.Path(a.out or ROOT / "out/sweep" / study["name"])
-    if not pathlib.Path(a.fmu).exists():
-        sys.exit(f"{a.fmu} is missing: bash fmu_scripts/build_fmu.sh")
-    df, _, _ = run_study(study, a.fmu, out, serial=a.serial, scheduler=a.scheduler,
+    fmu = pathlib.Path(a.fmu) if a.fmu else rotor_fmu()
+    if not fmu.exists():
+        sys.exit(f"{fmu} is missing")
+    df, _, _ = run_study(study, fmu, out, serial=a.serial, scheduler=a.scheduler,
                          workers=a.workers, progress=not a.no_progress)
     if not a.no_plots and df is not None:
         for f in plot(df, study, out):
@@ -561,8 +548,8 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    # Run as the module `sweep` (not __main__) so that Dask pickles run_case by reference.
-    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-    import sweep as _sweep
+    # main() of the module fmu_scripts.sweep, not of __main__: Dask then pickles run_case by
+    # reference to fmu_scripts.sweep, which the workers import.
+    from fmu_scripts import sweep
 
-    sys.exit(_sweep.main())
+    sys.exit(sweep.main())

@@ -3,22 +3,18 @@
 A 2-worker LocalCluster runs a small speed sweep with one invalid case; its Parquet
 results equal the same cases run serially, bit for bit; the invalid case is reported as
 failed with the FMU's message; a rerun skips the cases already done.
-Run: bash fmu_scripts/test_python.sh (or .venv/bin/python -m pytest tests/python/test_sweep.py).
+Run: bash fmu_scripts/test_python.sh (or .venv/bin/python -m pytest tests/python/test_sweep.py
+from the repository root).
 """
 
+import importlib
 import math
-import os
-import pathlib
-import subprocess
-import sys
 
 import numpy as np
 import pandas as pd
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "fmu_scripts"))
-import sweep  # noqa: E402
+from fmu_scripts import sweep
 
 STUDY = {
     "name": "ci",
@@ -30,14 +26,6 @@ STUDY = {
     "parameters": {"input_speed": {"values": [3000, 6000, 9000, 12000]}},
     "cases": [{"input_speed": 6000, "shaft.radius": -1}],  # invalid: refused at initialization
 }
-
-
-@pytest.fixture(scope="module")
-def fmu_path():
-    path = pathlib.Path(os.environ.get("HGR_FMU", ROOT / "target/fmu/HelicalGearRotor.fmu"))
-    if not path.exists():
-        subprocess.run(["bash", str(ROOT / "fmu_scripts/build_fmu.sh")], check=True)
-    return str(path)
 
 
 @pytest.fixture(scope="module")
@@ -57,8 +45,9 @@ def client():
 
 
 def worker_runs(client):
-    """Cases run_case has executed in each worker process."""
-    return sum(client.run(lambda: len(__import__("sweep").EXECUTED)).values())
+    """Cases run_case has executed in each worker process (where Dask imported it as
+    fmu_scripts.sweep to unpickle the tasks by reference)."""
+    return sum(client.run(lambda: len(importlib.import_module("fmu_scripts.sweep").EXECUTED)).values())
 
 
 def test_case_list_is_reproducible():
@@ -84,12 +73,25 @@ def test_case_list_is_reproducible():
 
 
 def test_spectral_line_amplitude():
+    """The line columns of a case on a synthetic record: at 15,000 rpm 1X is 250 Hz; the
+    study's lines (1X, mesh, 24X) are fitted together, hence exactly; 24X = 6000 Hz is
+    above Nyquist (5000 Hz)."""
     dt = 1e-4
     t = np.arange(2000) * dt
-    x = 3e-5 * np.sin(2 * np.pi * 250.0 * t) + 1e-6 * np.sin(2 * np.pi * 2000.0 * t) + 1e-3
-    assert sweep.line_amplitude(x, dt, 250.0) == pytest.approx(3e-5, rel=0.02)
-    assert sweep.line_amplitude(x, dt, 2000.0) == pytest.approx(1e-6, rel=0.02)
-    assert math.isnan(sweep.line_amplitude(x, dt, 6000.0))  # above Nyquist
+    res = np.zeros(len(t), dtype=[(n, float) for n in ["time", "gear1.y", "gear1.z",
+                                                       *sweep.STRESS, sweep.SAFETY]])
+    res["time"] = t
+    res["gear1.y"] = 3e-5 * np.sin(2 * np.pi * 250.0 * t) + 1e-6 * np.sin(2 * np.pi * 2000.0 * t) + 1e-3
+    res["gear1.z"] = 2e-5 * np.cos(2 * np.pi * 250.0 * t + 1.0) + 4e-3
+    study = sweep.normalize_study({"horizon": 0.2, "spectral": {
+        "signals": ["gear1.y", "gear1.z"], "lines": {"1X": 1, "mesh": "mesh", "24X": 24}}})
+    out = sweep.summarize(res, sweep.sim_settings(study), {"input_speed": 15000.0}, 2000.0)
+    assert out["line.1X.freq"] == 250.0 and out["line.mesh.freq"] == 2000.0
+    assert out["line.1X.gear1.y"] == pytest.approx(3e-5, rel=1e-9)
+    assert out["line.mesh.gear1.y"] == pytest.approx(1e-6, rel=1e-9)
+    assert out["line.1X.gear1.z"] == pytest.approx(2e-5, rel=1e-9)
+    assert out["line.mesh.gear1.z"] < 1e-9 * 2e-5
+    assert math.isnan(out["line.24X.gear1.y"]) and math.isnan(out["line.24X.gear1.z"])
 
 
 def test_serial_sweep_summaries(serial):
