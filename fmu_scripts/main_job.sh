@@ -2,9 +2,10 @@
 # The README's "main job": the paper's case. Builds the library and the FMU, writes the
 # structural summary (out/summary.md: geometry, mesh stiffness, natural frequencies,
 # static and dynamic stresses) and runs the FMU through fmpy for the paper's figures and
-# out/paper_summary.md (fmu_scripts/paper_case.py; pass --short for a quick run).
+# out/paper_summary.md (python -m fmu_scripts.paper_case: four 8 s runs, steady values over
+# the last 2 s; pass --short for a quick run, --horizon S for other run lengths).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source fmu_scripts/venv.sh
 cargo run --release --bin paper_summary > /dev/null
-"$VPY" fmu_scripts/paper_case.py "$@"
+"$VPY" -m fmu_scripts.paper_case "$@"

@@ -1,7 +1,7 @@
-#!/usr/bin/env python3
 """The paper's case through the FMU (Huang et al., Symmetry 18 (2026) 624, Figs. 4-7).
 
-Builds target/fmu/HelicalGearRotor.fmu if needed, drives it with fmpy and writes to out/:
+Brings target/fmu/HelicalGearRotor.fmu up to date (or uses $HGR_FMU), drives it with fmpy
+and writes to out/:
   fig4_displacement.png  y, z bending and θx torsion of gear 1: time history and spectrum
   fig5_orbit.png         gear-1 orbit in the Y-Z plane, whole and zoomed on the steady state
   fig6_ripple.png        32 Hz torque ripple: y response and spectrum with 1X, 1X ± 32 Hz
@@ -10,119 +10,93 @@ Builds target/fmu/HelicalGearRotor.fmu if needed, drives it with fmpy and writes
   compare_unbalance.png  dynamic eccentric element vs constant rotating force
   campbell.png           Campbell diagram with the 1X and mesh-frequency lines
   paper_summary.md       the key numbers
-Usage: python fmu_scripts/paper_case.py [--short] [--horizon S] [--out DIR]
+Four runs of `--horizon` s each (default 8 s; 1 s with --short). Steady values are taken
+over the last 2 s (the second half of runs shorter than 4 s): the free vibrations that the
+start sets off at the natural frequencies decay with the Rayleigh rate, ≈ 0.8 1/s below
+30 Hz, and the summary lists what is left of them in that window.
+Usage: python -m fmu_scripts.paper_case [--short] [--horizon S] [--out DIR]
 """
 
 import argparse
 import csv
 import os
 import subprocess
-import sys
 import time
 
 import numpy as np
+from tqdm import tqdm
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FMU = os.path.join(ROOT, "target", "fmu", "HelicalGearRotor.fmu")
-RPM = 10_000.0
-F1X = RPM / 60.0
-Z1 = 17
+from fmu_scripts.hgr.fmu import ROOT, Unpacked, rotor_fmu
+from fmu_scripts.hgr.spectrum import amplitude_spectrum, line_amplitude
+from fmu_scripts.hgr.variables import (CALCULATED, GEAR1, MESH, MODAL, SAFETY, SPEED_RPM,
+                                       STRESS, TORQUE, Z1, Z2)
+
+F1X = SPEED_RPM / 60.0  # gear-1 rotation [Hz]
+F2X = F1X * Z1 / Z2     # gear-2 rotation [Hz]
 F_MESH = Z1 * F1X
 RIPPLE_HZ = 32.0
-TORQUE = 126.0
-
-GEAR = ["gear1.y", "gear1.z", "gear1.theta_x"]
-MESH = ["mesh.stiffness", "mesh.force", "mesh.dte"]
-STRESS = ["stress.von_mises_max", "stress.twin_shear_max", "stress.unified_max",
-          "stress.tresca_max", "stress.safety_factor"]
-CALCULATED = (["mesh.frequency", "mesh.contact_ratio", "mesh.overlap_ratio",
-               "mesh.stiffness_mean"] + [f"modal.f{i}" for i in range(1, 11)])
+DT_OUT = 1e-4  # output interval [s]
 
 
-def build_fmu():
-    """Build (or bring up to date: cargo is incremental) the FMU and return its path."""
-    subprocess.run(["bash", os.path.join(ROOT, "fmu_scripts", "build_fmu.sh")], check=True,
-                   stdout=subprocess.DEVNULL)
-    return FMU
+def steady_start(horizon):
+    """Start [s] of the steady window: the last 2 s, or the second half of a shorter run."""
+    return max(horizon / 2.0, horizon - 2.0)
 
 
-class Progress:
-    """A progress bar over all runs (fmpy's step_finished callback)."""
-
-    def __init__(self, total_time):
-        self.total = total_time
-        self.done = 0.0
-        self.offset = 0.0
-        self.last = 0.0
-
-    def start_run(self):
-        self.offset = self.done
-
-    def __call__(self, t, _recorder):
-        self.done = self.offset + t
-        now = time.monotonic()
-        if now - self.last > 0.2 or self.done >= self.total - 1e-9:
-            self.last = now
-            frac = min(self.done / self.total, 1.0)
-            bar = "#" * int(40 * frac)
-            sys.stderr.write(f"\r[{bar:<40}] {100 * frac:5.1f} %")
-            sys.stderr.flush()
-        return True
-
-    def finish(self):
-        sys.stderr.write("\n")
-
-
-def run(fmu, horizon, dt_out, start_values, outputs, progress, ripple=0.0):
-    """One CoSimulation run; returns fmpy's structured result array."""
-    from fmpy import simulate_fmu
-
+def run(unpacked, bar, horizon, start_values, outputs, ripple=0.0):
+    """One Co-Simulation run of horizon [s] with outputs every DT_OUT; ripple [N·m] adds a
+    RIPPLE_HZ sine to input_torque. Advances bar by the simulated time; returns fmpy's
+    structured result array."""
     signal = None
     if ripple:
-        t = np.arange(0.0, horizon + dt_out, dt_out / 4)
+        t = np.arange(0.0, horizon + DT_OUT, DT_OUT / 4)
         signal = np.array(list(zip(t, TORQUE + ripple * np.sin(2 * np.pi * RIPPLE_HZ * t))),
                           dtype=[("time", np.float64), ("input_torque", np.float64)])
-    progress.start_run()
-    return simulate_fmu(fmu, fmi_type="CoSimulation", start_time=0.0, stop_time=horizon,
-                        output_interval=dt_out, start_values=start_values, input=signal,
-                        output=outputs, step_finished=progress)
+    done = bar.n
+
+    def step_finished(t, _recorder):
+        bar.update(done + t - bar.n)
+        return True
+
+    with unpacked.instance("paper_case") as fmu:
+        return unpacked.simulate(fmu, start_time=0.0, stop_time=horizon,
+                                 output_interval=DT_OUT, start_values=start_values,
+                                 input=signal, output=outputs, step_finished=step_finished)
 
 
-def spectrum(t, x, t0):
-    """One-sided amplitude spectrum (Hann window) of x over t >= t0."""
-    sel = t >= t0
-    xs = x[sel] - np.mean(x[sel])
-    n = len(xs)
-    w = np.hanning(n)
-    amp = 2.0 * np.abs(np.fft.rfft(xs * w)) / np.sum(w)
-    f = np.fft.rfftfreq(n, t[1] - t[0])
-    return f, amp
-
-
-def line(f, amp, f0, half_width=3.0):
-    """Largest spectral amplitude within f0 ± half_width Hz."""
-    sel = np.abs(f - f0) <= half_width
-    return float(np.max(amp[sel])) if np.any(sel) else 0.0
-
-
-def calculated_parameters(fmu):
-    """Calculated parameters read through fmpy after initialization."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    unzipdir = extract(fmu)
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="calc")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
-    values = dict(zip(CALCULATED, slave.getReal([vr[n] for n in CALCULATED])))
-    slave.terminate()
-    slave.freeInstance()
+def calculated_parameters(unpacked):
+    """The calculated parameters (CALCULATED) after initialization with the defaults."""
+    with unpacked.instance("calc") as fmu:
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        values = dict(zip(CALCULATED, fmu.getReal([unpacked.vr[n] for n in CALCULATED])))
+        fmu.terminate()
     return values
+
+
+def gear1_lines(res, sel, calc):
+    """Amplitudes [m] of gear 1's lines in y and z over the samples sel: 1X, gear 2's
+    rotation, 2X, the mesh frequency and the natural frequencies modal.f1..f10 (the free
+    vibrations of the start). Rows (label, f [Hz], y amplitude, z amplitude)."""
+    lines = [("1X", F1X), ("gear 2 rotation, 1X·z1/z2", F2X), ("2X", 2 * F1X),
+             ("mesh", F_MESH)] + [(n, calc[n]) for n in MODAL]
+    return [(label, f, *(line_amplitude(res[n][sel], DT_OUT, f) for n in ("gear1.y", "gear1.z")))
+            for label, f in lines]
+
+
+def largest_free_vibration(res, t, t0, table):
+    """The largest natural-frequency line of table (gear1_lines over t >= t0) in gear1.y or
+    gear1.z: its label, frequency f [Hz], signal, amplitude [m] over the window and over its
+    first and second halves (t_half [s] between them), and that signal's 1X amplitude [m]."""
+    col = {"gear1.y": 2, "gear1.z": 3}
+    row, sig = max(((row, n) for row in table if row[0] in MODAL for n in col),
+                   key=lambda item: item[0][col[item[1]]])
+    t_half = (t0 + t[-1]) / 2.0
+    halves = [line_amplitude(res[sig][sel], DT_OUT, row[1])
+              for sel in ((t >= t0) & (t < t_half), t >= t_half)]
+    return {"label": row[0], "f": row[1], "signal": sig, "amplitude": row[col[sig]],
+            "halves": halves, "t_half": t_half, "1X": table[0][col[sig]]}
 
 
 def campbell(out_dir):
@@ -131,8 +105,10 @@ def campbell(out_dir):
 
     subprocess.run(["cargo", "run", "--release", "--quiet", "--bin", "campbell"], cwd=ROOT,
                    check=True, stdout=subprocess.DEVNULL)
-    rows = list(csv.DictReader(open(os.path.join(ROOT, "out", "campbell.csv"))))
-    crit = list(csv.DictReader(open(os.path.join(ROOT, "out", "critical_speeds.csv"))))
+    with open(ROOT / "out/campbell.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    with open(ROOT / "out/critical_speeds.csv") as fh:
+        crit = list(csv.DictReader(fh))
     fig, ax = plt.subplots(figsize=(8, 6))
     modes = sorted({int(r["mode"]) for r in rows})
     for m in modes:
@@ -161,13 +137,13 @@ def campbell(out_dir):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--short", action="store_true", help="short horizon (CI)")
-    parser.add_argument("--horizon", type=float, default=None, help="simulated time [s]")
-    parser.add_argument("--out", default=os.path.join(ROOT, "out"))
+    parser.add_argument("--short", action="store_true", help="1 s runs (CI)")
+    parser.add_argument("--horizon", type=float, default=None,
+                        help="simulated time per run [s] (default 8)")
+    parser.add_argument("--out", default=str(ROOT / "out"))
     args = parser.parse_args(argv)
-    horizon = args.horizon or (1.0 if args.short else 4.0)
-    t_steady = horizon / 2.0
-    dt_out = 1e-4
+    horizon = args.horizon or (1.0 if args.short else 8.0)
+    t_steady = steady_start(horizon)
 
     import matplotlib
     matplotlib.use("Agg")
@@ -175,16 +151,18 @@ def main(argv=None):
 
     os.makedirs(args.out, exist_ok=True)
     started = time.monotonic()
-    fmu = build_fmu()
-    base = {"input_speed": RPM, "input_torque": TORQUE}
-    progress = Progress(4 * horizon)
-    res = run(fmu, horizon, dt_out, base, GEAR + MESH + STRESS, progress)
-    res_cm = run(fmu, horizon, dt_out, dict(base, **{"mesh.model": 0}), GEAR + MESH, progress)
-    res_cf = run(fmu, horizon, dt_out, dict(base, **{"unbalance.model": 1}), GEAR, progress)
-    res_rp = run(fmu, horizon, dt_out, base, GEAR, progress, ripple=0.1 * TORQUE)
-    progress.finish()
-    calc = calculated_parameters(fmu)
+    base = {"input_speed": SPEED_RPM, "input_torque": TORQUE}
+    with Unpacked(rotor_fmu(build=True)) as fmu, \
+            tqdm(total=4 * horizon, desc="paper case", dynamic_ncols=True,
+                 bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.2f}/{total:.2f} s "
+                            "simulated [{elapsed}<{remaining}]") as bar:
+        res = run(fmu, bar, horizon, base, GEAR1 + MESH + STRESS + [SAFETY])
+        res_cm = run(fmu, bar, horizon, dict(base, **{"mesh.model": 0}), GEAR1 + MESH)
+        res_cf = run(fmu, bar, horizon, dict(base, **{"unbalance.model": 1}), GEAR1)
+        res_rp = run(fmu, bar, horizon, base, GEAR1, ripple=0.1 * TORQUE)
+        calc = calculated_parameters(fmu)
     t = res["time"]
+    steady = t >= t_steady
 
     # Fig. 4: displacement responses and spectra.
     fig, axes = plt.subplots(3, 2, figsize=(11, 9))
@@ -192,7 +170,7 @@ def main(argv=None):
                                                ("gear1.theta_x", "mrad", 1e3)]):
         axes[row, 0].plot(t, res[name] * scale, lw=0.6)
         axes[row, 0].set_ylabel(f"{name} [{unit}]")
-        f, a = spectrum(t, res[name], t_steady)
+        f, a = amplitude_spectrum(res[name][steady], DT_OUT)
         axes[row, 1].semilogy(f, a * scale + 1e-12, lw=0.6)
         axes[row, 1].set_xlim(0, 3200)
         for x in (F1X, F_MESH):
@@ -209,7 +187,7 @@ def main(argv=None):
     axes[0].plot(res["gear1.y"] * 1e3, res["gear1.z"] * 1e3, lw=0.4)
     sel = t >= horizon - 0.05
     axes[1].plot(res["gear1.y"][sel] * 1e3, res["gear1.z"][sel] * 1e3, lw=0.6)
-    for ax, title in zip(axes, ["whole run", f"last 50 ms (steady state)"]):
+    for ax, title in zip(axes, ["whole run", "last 50 ms (steady state)"]):
         ax.set_xlabel("y [mm]")
         ax.set_ylabel("z [mm]")
         ax.set_title(title)
@@ -219,8 +197,9 @@ def main(argv=None):
     plt.close(fig)
 
     # Fig. 6: 32 Hz torque ripple.
-    f_rp, a_rp = spectrum(res_rp["time"], res_rp["gear1.y"], t_steady)
-    f_b, a_b = spectrum(t, res["gear1.y"], t_steady)
+    steady_rp = res_rp["time"] >= t_steady
+    f_rp, a_rp = amplitude_spectrum(res_rp["gear1.y"][steady_rp], DT_OUT)
+    f_b, a_b = amplitude_spectrum(res["gear1.y"][steady], DT_OUT)
     fig, axes = plt.subplots(2, 1, figsize=(10, 8))
     axes[0].plot(res_rp["time"], res_rp["gear1.y"] * 1e3, lw=0.5)
     axes[0].set_xlabel("time [s]")
@@ -243,7 +222,7 @@ def main(argv=None):
     yield_mpa = 835.0
     fig, axes = plt.subplots(2, 1, figsize=(10, 8))
     zoom = t >= horizon - 0.02
-    for name in STRESS[:4]:
+    for name in STRESS:
         axes[0].plot(t, res[name] / 1e6, lw=0.6, label=name)
         axes[1].plot(t[zoom], res[name][zoom] / 1e6, lw=0.9, label=name)
     axes[0].axhline(yield_mpa, color="k", ls="--", label="yield 835 MPa")
@@ -259,8 +238,9 @@ def main(argv=None):
     plt.close(fig)
 
     # Comparisons.
-    f_m, a_m = spectrum(t, res["mesh.force"], t_steady)
-    f_c, a_c = spectrum(res_cm["time"], res_cm["mesh.force"], t_steady)
+    steady_cm = res_cm["time"] >= t_steady
+    f_m, a_m = amplitude_spectrum(res["mesh.force"][steady], DT_OUT)
+    f_c, a_c = amplitude_spectrum(res_cm["mesh.force"][steady_cm], DT_OUT)
     fig, axes = plt.subplots(2, 1, figsize=(10, 8))
     axes[0].plot(t, res["mesh.stiffness"], lw=0.5, label="time-varying")
     axes[0].plot(res_cm["time"], res_cm["mesh.stiffness"], lw=0.8, label="constant mean")
@@ -279,7 +259,8 @@ def main(argv=None):
     fig.savefig(os.path.join(args.out, "compare_mesh.png"), dpi=110)
     plt.close(fig)
 
-    f_cf, a_cf = spectrum(res_cf["time"], res_cf["gear1.y"], t_steady)
+    steady_cf = res_cf["time"] >= t_steady
+    f_cf, a_cf = amplitude_spectrum(res_cf["gear1.y"][steady_cf], DT_OUT)
     fig, axes = plt.subplots(2, 1, figsize=(10, 8))
     axes[0].semilogy(f_b, a_b * 1e3 + 1e-12, lw=0.6, label="dynamic eccentric element")
     axes[0].semilogy(f_cf, a_cf * 1e3 + 1e-12, lw=0.6, label="constant rotating force")
@@ -299,40 +280,68 @@ def main(argv=None):
 
     crit = campbell(args.out)
 
-    steady = t >= t_steady
-    pp = {n: float(np.ptp(res[n][steady])) for n in GEAR}
+    def amp(result, sel, name, f):
+        return line_amplitude(result[name][sel], DT_OUT, f)
+
+    pp = {n: float(np.ptp(res[n][steady])) for n in GEAR1}
     lines = {
-        "mesh line in the tooth force, time-varying [N]": line(f_m, a_m, F_MESH),
-        "mesh line in the tooth force, constant mean [N]": line(f_c, a_c, F_MESH),
-        "1X − 32 Hz line with ripple [m]": line(f_rp, a_rp, F1X - RIPPLE_HZ),
-        "1X − 32 Hz line without ripple [m]": line(f_b, a_b, F1X - RIPPLE_HZ),
-        "1X + 32 Hz line with ripple [m]": line(f_rp, a_rp, F1X + RIPPLE_HZ),
-        "1X + 32 Hz line without ripple [m]": line(f_b, a_b, F1X + RIPPLE_HZ),
-        "1X line, dynamic element [m]": line(f_b, a_b, F1X),
-        "1X line, constant force [m]": line(f_cf, a_cf, F1X),
+        "mesh line in the tooth force, time-varying [N]": amp(res, steady, "mesh.force", F_MESH),
+        "mesh line in the tooth force, constant mean [N]":
+            amp(res_cm, steady_cm, "mesh.force", F_MESH),
+        "1X − 32 Hz line with ripple [m]": amp(res_rp, steady_rp, "gear1.y", F1X - RIPPLE_HZ),
+        "1X − 32 Hz line without ripple [m]": amp(res, steady, "gear1.y", F1X - RIPPLE_HZ),
+        "1X + 32 Hz line with ripple [m]": amp(res_rp, steady_rp, "gear1.y", F1X + RIPPLE_HZ),
+        "1X + 32 Hz line without ripple [m]": amp(res, steady, "gear1.y", F1X + RIPPLE_HZ),
+        "1X line, dynamic element [m]": amp(res, steady, "gear1.y", F1X),
+        "1X line, constant force [m]": amp(res_cf, steady_cf, "gear1.y", F1X),
     }
+    table = gear1_lines(res, steady, calc)
+    fv = largest_free_vibration(res, t, t_steady, table)
+    (a1, a2), t_half = fv["halves"], fv["t_half"]
     wall = time.monotonic() - started
-    with open(os.path.join(args.out, "paper_summary.md"), "w") as fh:
+    path = os.path.join(args.out, "paper_summary.md")
+    with open(path, "w") as fh:
         fh.write("# Paper case through the FMU (10,000 rpm, 126 N·m)\n\n")
-        fh.write(f"Horizon {horizon:g} s per run, steady state taken from {t_steady:g} s; "
-                 f"four runs; wall time {wall:.1f} s.\n\n| quantity | value |\n|---|---|\n")
+        fh.write(f"Four runs of {horizon:g} s; wall time {wall:.1f} s. Steady values over "
+                 f"{t_steady:g}–{horizon:g} s. That window still holds free vibrations of "
+                 f"the start at the natural frequencies (the table of lines below); the "
+                 f"largest, {fv['label']} = {fv['f']:.2f} Hz in {fv['signal']}, has "
+                 f"{fv['amplitude'] * 1e3:.4f} mm ({100 * fv['amplitude'] / fv['1X']:.1f} % "
+                 f"of the 1X line there) and decays from {a1 * 1e3:.4f} mm over "
+                 f"{t_steady:g}–{t_half:g} s to {a2 * 1e3:.4f} mm over {t_half:g}–{horizon:g} s "
+                 f"(time constant {(horizon - t_half) / np.log(a1 / a2):.2f} s). The steady "
+                 f"peak-to-peak values are of the whole signal (1X, gear 2's rotation, what "
+                 f"is left of the free vibrations); the 1X rows give the 1X whirl alone. Line "
+                 f"amplitudes are half the line's peak-to-peak, fitted at the exact "
+                 f"frequency (Hann-weighted least squares).\n\n"
+                 f"| quantity | value |\n|---|---|\n")
         for k, v in calc.items():
             fh.write(f"| {k} | {v:.6g} |\n")
         fh.write(f"| mesh stiffness min / max over the run [N/m] | "
                  f"{np.min(res['mesh.stiffness']):.6g} / {np.max(res['mesh.stiffness']):.6g} |\n")
-        for n in GEAR:
-            fh.write(f"| {n} mean / peak-to-peak (steady) | {np.mean(res[n][steady]):.4g} / {pp[n]:.4g} |\n")
-        for n in STRESS[:4]:
+        for n in GEAR1:
+            fh.write(f"| {n} mean / peak-to-peak (steady) | {np.mean(res[n][steady]):.4g} / "
+                     f"{pp[n]:.4g} |\n")
+        for n, col in (("gear1.y", 2), ("gear1.z", 3)):
+            fh.write(f"| {n} 1X line amplitude / twice it (1X peak-to-peak) [m] | "
+                     f"{table[0][col]:.4g} / {2 * table[0][col]:.4g} |\n")
+        for n in STRESS:
             fh.write(f"| {n} peak [MPa] | {np.max(res[n]) / 1e6:.1f} |\n")
-        fh.write(f"| stress.safety_factor min | {np.min(res['stress.safety_factor']):.3f} |\n")
+        fh.write(f"| {SAFETY} min | {np.min(res[SAFETY]):.3f} |\n")
         for k, v in lines.items():
             fh.write(f"| {k} | {v:.4g} |\n")
+        fh.write(f"\nGear-1 lines over the steady window {t_steady:g}–{horizon:g} s, "
+                 "amplitude [mm]:\n\n| line | f [Hz] | y | z |\n|---|---|---|---|\n")
+        for label, f, a_y, a_z in table:
+            fh.write(f"| {label} | {f:.2f} | {a_y * 1e3:.4f} | {a_z * 1e3:.4f} |\n")
         fh.write("\n1X critical speeds (library, mean mesh):\n\n")
         for c in crit:
             fh.write(f"- {float(c['speed_rpm']):.0f} rpm: {c['kind']} {c['whirl']} "
                      f"({float(c['frequency_hz']):.2f} Hz)\n")
-    print(open(os.path.join(args.out, "paper_summary.md")).read())
-    return {"lines": lines, "calculated": calc, "peak_to_peak": pp}
+    with open(path) as fh:
+        print(fh.read())
+    return {"lines": lines, "calculated": calc, "peak_to_peak": pp, "window": t_steady,
+            "gear1_lines": table, "free_vibration": fv}
 
 
 if __name__ == "__main__":

@@ -1,15 +1,12 @@
 """The paper-case report runs end to end through the FMU and shows the paper's physics:
 the mesh-frequency line in the tooth force only with the time-varying mesh stiffness
 (Section 3), and the 1X ± 32 Hz sidebands of the 32 Hz torque ripple (Fig. 6) only with
-the ripple. 2 s runs (steady state from 1 s)."""
+the ripple; and the free vibrations still in the steady window decay at Rayleigh's rate.
+2 s runs (steady state from 1 s)."""
 
-import os
-import sys
+import math
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "fmu_scripts"))
-
-import paper_case  # noqa: E402
+from fmu_scripts import paper_case
 
 
 def test_paper_case_report(tmp_path):
@@ -34,3 +31,15 @@ def test_paper_case_report(tmp_path):
     a = lines["1X line, dynamic element [m]"]
     b = lines["1X line, constant force [m]"]
     assert abs(a / b - 1.0) < 0.1, (a, b)
+    # What is left of the start's free vibrations in the window decays at the Rayleigh rate
+    # sigma = a1/2 + a2 w²/2 (paper eq. 33-34; lambda = 0.02 between the first natural
+    # frequency, torsional and the same at rest, and the mesh frequency) from the window's
+    # first half (1-1.5 s) to its second (1.5-2 s); 0.7 % off here (a decaying line fitted
+    # as a steady one, gyroscopic coupling).
+    assert result["window"] == 1.0
+    fv = result["free_vibration"]
+    wi, wj, w = (2 * math.pi * f for f in (calc["modal.f1"], calc["mesh.frequency"], fv["f"]))
+    sigma = 0.02 * wi * wj / (wi + wj) + 0.02 * w ** 2 / (wi + wj)
+    first, second = fv["halves"]
+    expected = math.exp(-sigma * (2.0 - fv["t_half"]))
+    assert math.isclose(second / first, expected, rel_tol=0.02), (fv, sigma)
