@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Co-simulation of the DC motor FMU (DcMotorPI) driving the rotor FMU (HelicalGearRotor).
 
 Run:  .venv/bin/python -m fmu_scripts.cosim_motor [--short] [--out out/cosim]

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Parameter studies of HelicalGearRotor.fmu on Dask: speed sweeps and Monte Carlo.
 
     .venv/bin/python -m fmu_scripts.sweep fmu_scripts/studies/speed_sweep.yaml
