@@ -5,9 +5,10 @@
 
 use std::f64::consts::PI;
 
+use helical_gear_rotor::dof::{self, NODE_DOF};
 use helical_gear_rotor::spec::{BearingSpec, DiskSpec, Material, RotorSpec, ShaftSpec};
+use helical_gear_rotor::structure::RotorModel;
 use helical_gear_rotor::structure::modal::{ModeKind, Whirl, rotor_modes_at_speed, undamped_modes};
-use helical_gear_rotor::structure::{NODE_DOF, RotorModel, dof};
 
 fn single_shaft(
     material: Material,

@@ -14,6 +14,7 @@ use std::f64::consts::PI;
 
 use faer::Mat;
 use faer::prelude::Solve;
+use helical_gear_rotor::dof::{self, global_dof};
 use helical_gear_rotor::spec::{BearingSpec, ElementSpec, Material, ShaftSpec};
 use helical_gear_rotor::strength::criteria::{self as criteria, UstParams};
 use helical_gear_rotor::strength::section::stress_at;
@@ -22,7 +23,6 @@ use helical_gear_rotor::strength::shaft::{
     stress_field, stress_maxima,
 };
 use helical_gear_rotor::structure::timoshenko::TimoshenkoElement;
-use helical_gear_rotor::structure::{dof, global_dof};
 use helical_gear_rotor::{RotorModel, RotorSpec};
 use nalgebra::{SMatrix, SVector, Vector3};
 

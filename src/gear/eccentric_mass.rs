@@ -19,7 +19,7 @@
 //!   nominal value; s = sin ψ0, c = cos ψ0.
 //!
 //! The element acts on the local DOFs q = (x, y, z, θx), which are the first four of the
-//! node's six DOFs (x, y, z, θx, θy, θz); see [`LOCAL_TO_NODE_DOF`]. Disk tilt is
+//! node's six DOFs (x, y, z, θx, θy, θz); see [`NODE_DOFS`]. Disk tilt is
 //! neglected (as in the paper), so θy, θz do not appear.
 //!
 //! # Exact equations
@@ -106,9 +106,11 @@ use nalgebra::{Matrix4, Matrix4x2, Vector4};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-/// Node DOF index (0..6, order x, y, z, θx, θy, θz) of each local DOF (x, y, z, θx).
-pub const LOCAL_TO_NODE_DOF: [usize; 4] = [0, 1, 2, 3];
-/// Local index of the axial DOF x.
+use crate::dof;
+
+/// The node DOFs the element acts on, in the element's local order (x, y, z, θx).
+pub const NODE_DOFS: [usize; 4] = [dof::X, dof::Y, dof::Z, dof::THETA_X];
+/// Local index (position in [`NODE_DOFS`]) of the axial DOF x.
 pub const DOF_X: usize = 0;
 /// Local index of the lateral DOF y.
 pub const DOF_Y: usize = 1;

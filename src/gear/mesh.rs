@@ -21,13 +21,13 @@
 use faer::Mat;
 use nalgebra::{SVector, Vector3};
 
+use crate::dof::global_dof;
 use crate::error::SpecError;
 use crate::gear::geometry::{GearGeometry, Hand};
 use crate::gear::mesh_stiffness::{
     IsoStiffnessOptions, MeshModel, MeshStiffness, equivalent_mass, mesh_damping,
 };
 use crate::spec::{GearPairSpec, RotorSpec};
-use crate::structure::global_dof;
 
 /// Mesh stiffness model from the specification.
 fn mesh_model(g: &GearPairSpec) -> Result<MeshModel, SpecError> {

@@ -30,17 +30,18 @@ use faer::Mat;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::dof::{self, global_dof};
 use crate::error::{AnalysisError, SpecError};
-use crate::gear::eccentric_mass::{EccentricMass, UnbalanceModel};
+use crate::gear::eccentric_mass::{DOF_THETA_X, EccentricMass, NODE_DOFS, UnbalanceModel};
 use crate::gear::mesh::GearMesh;
 use crate::solver::banded::{BlockBand, BlockBandLu, BlockLayout};
 use crate::solver::modal_reduction::{Structure, reduction_basis};
 use crate::solver::newmark::{NewmarkConstants, NewmarkParams};
 use crate::spec::RotorSpec;
+use crate::structure::RotorModel;
 use crate::structure::load_coupling::coupling_torque;
 use crate::structure::modal::{complex_modes, undamped_modes};
 use crate::structure::rayleigh::Rayleigh;
-use crate::structure::{RotorModel, dof, global_dof};
 
 mod reduced;
 use reduced::Reduced;
@@ -437,8 +438,8 @@ impl Simulation {
         if dynamic {
             for u in &unbalances {
                 let cm = u.mass.constant_mass();
-                for a in 0..4 {
-                    let d = global_dof(u.node, a);
+                for (a, &local) in NODE_DOFS.iter().enumerate() {
+                    let d = global_dof(u.node, local);
                     m0_dense[(d, d)] += cm[(a, a)];
                 }
             }
@@ -479,7 +480,7 @@ impl Simulation {
             .map_or([0; 12], |m| m.dofs.map(|d| iperm[d]));
         let ecc_idx: Vec<[usize; 4]> = unbalances
             .iter()
-            .map(|u| [0, 1, 2, 3].map(|a| iperm[global_dof(u.node, a)]))
+            .map(|u| NODE_DOFS.map(|a| iperm[global_dof(u.node, a)]))
             .collect();
         let drive_dof = global_dof(spec.drive_node, dof::THETA_X);
         let m0 = band(&m0_dense);
@@ -1243,14 +1244,14 @@ impl Simulation {
                 thdd,
                 self.options.paper_faithful,
             );
-            let base = global_dof(u.node, 0);
+            let d = NODE_DOFS.map(|a| global_dof(u.node, a));
             for i in 0..4 {
                 // K_u acts on θx − twist (the linearization point).
-                f[base + i] += t.f[i] + t.k[(i, 3)] * twist;
+                f[d[i]] += t.f[i] + t.k[(i, DOF_THETA_X)] * twist;
                 for j in 0..4 {
-                    m[(base + i, base + j)] += t.m[(i, j)];
-                    c[(base + i, base + j)] += t.c[(i, j)];
-                    k[(base + i, base + j)] += t.k[(i, j)];
+                    m[(d[i], d[j])] += t.m[(i, j)];
+                    c[(d[i], d[j])] += t.c[(i, j)];
+                    k[(d[i], d[j])] += t.k[(i, j)];
                 }
             }
         }
@@ -1396,7 +1397,7 @@ fn attachment_dofs(spec: &RotorSpec, iperm: &[usize]) -> Vec<usize> {
         }
     }
     for u in &spec.unbalances {
-        dofs.extend([dof::X, dof::Y, dof::Z, dof::THETA_X].map(|a| global_dof(u.node, a)));
+        dofs.extend(NODE_DOFS.map(|a| global_dof(u.node, a)));
     }
     dofs.push(global_dof(spec.drive_node, dof::THETA_X));
     if let Some(l) = &spec.load_coupling {

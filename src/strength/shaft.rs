@@ -38,10 +38,11 @@
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
+use crate::dof::{NODE_DOF, global_dof};
 use crate::strength::criteria::{self as criteria, Criteria, StrengthError, UstParams};
 use crate::strength::section::{Resultants, stress_at};
+use crate::structure::RotorModel;
 use crate::structure::timoshenko::TimoshenkoElement;
-use crate::structure::{NODE_DOF, RotorModel, global_dof};
 
 /// Errors of the shaft-stress evaluation; each names the offending field and value.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

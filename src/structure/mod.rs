@@ -1,8 +1,7 @@
 //! Global assembly of the shafts, disks, bearings, axial stops and load coupling.
 //!
-//! DOF numbering: node-major, nodes numbered along shaft 1 then shaft 2, 6 DOF per node
-//! (x, y, z, θx, θy, θz): global DOF = 6·(node − 1) + local. Each shaft's matrices are a
-//! band of half-width 11; the gear mesh adds one 12×12 coupling (rank 1) between the gear
+//! DOF numbering: node-major, nodes numbered along shaft 1 then shaft 2 ([`crate::dof`]).
+//! Each shaft's matrices are a band of half-width 10; the gear mesh adds one 12×12 coupling (rank 1) between the gear
 //! nodes, which later layers keep as a separate low-rank term k(t)·v·vᵀ instead of
 //! re-assembling these constant matrices.
 //!
@@ -21,6 +20,7 @@ pub mod timoshenko;
 use faer::Mat;
 use nalgebra::SMatrix;
 
+use crate::dof::{NODE_DOF, global_dof};
 use crate::error::SpecError;
 use crate::gear::mesh::GearMesh;
 use crate::spec::RotorSpec;
@@ -28,19 +28,6 @@ use bearing::{axial_stop_matrices, bearing_matrices};
 use disk::Disk;
 use load_coupling::load_coupling_matrices;
 use timoshenko::TimoshenkoElement;
-
-/// Number of DOF per node.
-pub const NODE_DOF: usize = 6;
-
-/// Local DOF index within a node.
-pub mod dof {
-    pub const X: usize = 0;
-    pub const Y: usize = 1;
-    pub const Z: usize = 2;
-    pub const THETA_X: usize = 3;
-    pub const THETA_Y: usize = 4;
-    pub const THETA_Z: usize = 5;
-}
 
 /// A shaft element placed in the global model.
 #[derive(Debug, Clone, PartialEq)]
@@ -67,11 +54,6 @@ pub struct RotorModel {
     pub gyroscopic: Mat<f64>,
     /// The gear mesh, kept apart from K and C: k(t)·v·vᵀ and c_m·v·vᵀ.
     pub mesh: Option<GearMesh>,
-}
-
-/// Global DOF index of a 1-based node's local DOF.
-pub fn global_dof(node: usize, local: usize) -> usize {
-    NODE_DOF * (node - 1) + local
 }
 
 fn add_block<const R: usize>(target: &mut Mat<f64>, first: usize, block: &SMatrix<f64, R, R>) {

@@ -12,8 +12,9 @@
 
 use faer::{Mat, MatRef, Side, c64};
 
+use crate::dof::{self, NODE_DOF};
 use crate::error::AnalysisError;
-use crate::structure::{NODE_DOF, RotorModel, dof};
+use crate::structure::RotorModel;
 
 /// Relative threshold on ω² below which a mode counts as a rigid-body mode.
 const RIGID_REL: f64 = 1e-12;
