@@ -8,6 +8,7 @@
 //! Conventions (see README "Model"): shafts along +x, node DOF (x, y, z, θx, θy, θz),
 //! SI units, 1-based node numbers in the specification as in the paper.
 
+pub mod checks;
 pub mod dof;
 pub mod error;
 #[cfg(feature = "fmi")]

@@ -5,8 +5,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::SpecError;
-use crate::gear::geometry::GearParams;
+use crate::checks::Rule;
+use crate::error::{Field, SpecError};
+use crate::gear::geometry::{GearGeometry, GearParams};
+use crate::gear::mesh_stiffness::{IsoStiffnessOptions, MeshModel, validate_table};
 
 /// Isotropic linear-elastic shaft material.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -218,7 +220,7 @@ pub struct GearPairSpec {
     /// Mesh damping ratio ζ_m [-] (c_m = 2ζ_m√(k m_e)).
     #[serde(default = "default_mesh_damping")]
     pub mesh_damping_ratio: f64,
-    /// Mesh stiffness model: 0 constant mean, 1 time-varying, 2 user table.
+    /// Mesh stiffness model code ([`MeshModel::CODES`]; 2 needs `mesh_table`).
     #[serde(default = "one_i64")]
     pub mesh_model: i64,
     /// Table of (mesh phase [rad] in [0, 2π), transverse stiffness [N/m]) for model 2.
@@ -243,6 +245,51 @@ fn paper_torque() -> f64 {
 }
 
 impl GearPairSpec {
+    /// Check the pair's own fields: the scalars, the tooth geometry (a pair that cannot
+    /// mesh is refused, ISO 21771) and the stiffness model's code and table.
+    pub fn validate(&self) -> Result<(), SpecError> {
+        let at = |name| Field::GearPair { name };
+        let d = self.drive_direction;
+        if d != 1.0 && d != -1.0 {
+            return Err(SpecError::invalid(
+                at("drive_direction"),
+                d,
+                "must be +1 or -1",
+            ));
+        }
+        check(
+            at("mesh_damping_ratio"),
+            self.mesh_damping_ratio,
+            Rule::NonNegative,
+        )?;
+        check(
+            at("centre_line_angle"),
+            self.centre_line_angle,
+            Rule::Finite,
+        )?;
+        check(at("nominal_torque"), self.nominal_torque, Rule::Positive)?;
+        GearGeometry::new(&self.gears)?;
+        self.stiffness_model()?;
+        Ok(())
+    }
+
+    /// The mesh stiffness model of `mesh_model` (code) and `mesh_table`, table validated.
+    pub fn stiffness_model(&self) -> Result<MeshModel, SpecError> {
+        let model = MeshModel::from_code(self.mesh_model, self.mesh_table.clone())?;
+        if let MeshModel::Table(points) = &model {
+            validate_table(points)?;
+        }
+        Ok(model)
+    }
+
+    /// ISO 6336-1 options of the pair: the low-load correction at `nominal_torque`.
+    pub fn iso_options(&self) -> IsoStiffnessOptions {
+        IsoStiffnessOptions {
+            nominal_torque: self.nominal_torque,
+            ..IsoStiffnessOptions::default()
+        }
+    }
+
     /// The paper's pair (Tables 1–2, MODEL.md) at nodes 5 and 14.
     pub fn paper() -> Self {
         GearPairSpec {
@@ -471,6 +518,7 @@ impl RotorSpec {
     }
 
     /// Check every field; the first offending one is reported with its path and value.
+    /// Cheap: nothing is assembled and no stiffness model is built.
     pub fn validate(&self) -> Result<(), SpecError> {
         if self.shafts.is_empty() || self.shafts.len() > 2 {
             return Err(SpecError::ShaftCount(self.shafts.len()));
@@ -479,90 +527,88 @@ impl RotorSpec {
             validate_shaft(s, shaft)?;
         }
         let nodes = self.node_count();
-        let check_node = |field: String, node: usize| -> Result<(), SpecError> {
+        let check_node = |field: Field, node: usize| -> Result<(), SpecError> {
             if node == 0 || node > nodes {
                 Err(SpecError::NodeOutOfRange { field, node, nodes })
             } else {
                 Ok(())
             }
         };
-        for (i, d) in self.disks.iter().enumerate() {
-            check_node(format!("disks[{i}].node"), d.node)?;
-            positive(format!("disks[{i}].mass"), d.mass)?;
-            non_negative(format!("disks[{i}].id"), d.id)?;
-            non_negative(format!("disks[{i}].ip"), d.ip)?;
+        for (index, d) in self.disks.iter().enumerate() {
+            let at = |name| Field::Disk { index, name };
+            check_node(at("node"), d.node)?;
+            check(at("mass"), d.mass, Rule::Positive)?;
+            check(at("id"), d.id, Rule::NonNegative)?;
+            check(at("ip"), d.ip, Rule::NonNegative)?;
         }
-        for (i, b) in self.bearings.iter().enumerate() {
-            check_node(format!("bearings[{i}].node"), b.node)?;
-            for (name, v) in [
-                ("kyy", b.kyy),
-                ("kzz", b.kzz),
-                ("kxx", b.kxx),
-                ("ktt", b.ktt),
+        for (index, b) in self.bearings.iter().enumerate() {
+            let at = |name| Field::Bearing { index, name };
+            check_node(at("node"), b.node)?;
+            for (name, v, rule) in [
+                ("kyy", b.kyy, Rule::NonNegative),
+                ("kzz", b.kzz, Rule::NonNegative),
+                ("kxx", b.kxx, Rule::NonNegative),
+                ("ktt", b.ktt, Rule::NonNegative),
+                ("cyy", b.cyy, Rule::NonNegative),
+                ("czz", b.czz, Rule::NonNegative),
+                ("cxx", b.cxx, Rule::NonNegative),
+                ("ctt", b.ctt, Rule::NonNegative),
+                ("kyz", b.kyz, Rule::Finite),
+                ("kzy", b.kzy, Rule::Finite),
+                ("cyz", b.cyz, Rule::Finite),
+                ("czy", b.czy, Rule::Finite),
             ] {
-                non_negative(format!("bearings[{i}].{name}"), v)?;
-            }
-            for (name, v) in [
-                ("cyy", b.cyy),
-                ("czz", b.czz),
-                ("cxx", b.cxx),
-                ("ctt", b.ctt),
-            ] {
-                non_negative(format!("bearings[{i}].{name}"), v)?;
-            }
-            for (name, v) in [
-                ("kyz", b.kyz),
-                ("kzy", b.kzy),
-                ("cyz", b.cyz),
-                ("czy", b.czy),
-            ] {
-                finite(format!("bearings[{i}].{name}"), v)?;
+                check(at(name), v, rule)?;
             }
         }
-        for (i, a) in self.axial_stops.iter().enumerate() {
-            check_node(format!("axial_stops[{i}].node"), a.node)?;
-            positive(format!("axial_stops[{i}].stiffness"), a.stiffness)?;
-            non_negative(format!("axial_stops[{i}].damping"), a.damping)?;
+        for (index, a) in self.axial_stops.iter().enumerate() {
+            let at = |name| Field::AxialStop { index, name };
+            check_node(at("node"), a.node)?;
+            check(at("stiffness"), a.stiffness, Rule::Positive)?;
+            check(at("damping"), a.damping, Rule::NonNegative)?;
         }
         if let Some(l) = &self.load_coupling {
-            check_node("load_coupling.node".into(), l.node)?;
-            positive("load_coupling.stiffness".into(), l.stiffness)?;
-            non_negative("load_coupling.damping".into(), l.damping)?;
+            let at = |name| Field::LoadCoupling { name };
+            check_node(at("node"), l.node)?;
+            check(at("stiffness"), l.stiffness, Rule::Positive)?;
+            check(at("damping"), l.damping, Rule::NonNegative)?;
         }
-        for (i, u) in self.unbalances.iter().enumerate() {
-            check_node(format!("unbalances[{i}].node"), u.node)?;
-            non_negative(format!("unbalances[{i}].mass"), u.mass)?;
-            non_negative(format!("unbalances[{i}].eccentricity"), u.eccentricity)?;
-            finite(format!("unbalances[{i}].phase"), u.phase)?;
+        for (index, u) in self.unbalances.iter().enumerate() {
+            let at = |name| Field::Unbalance { index, name };
+            check_node(at("node"), u.node)?;
+            check(at("mass"), u.mass, Rule::NonNegative)?;
+            check(at("eccentricity"), u.eccentricity, Rule::NonNegative)?;
+            check(at("phase"), u.phase, Rule::Finite)?;
         }
-        check_node("drive_node".into(), self.drive_node)?;
+        check_node(Field::DriveNode, self.drive_node)?;
         if let Some(g) = &self.gear_pair {
-            check_node("gear_pair.gear1_node".into(), g.gear1_node)?;
-            check_node("gear_pair.gear2_node".into(), g.gear2_node)?;
+            let at = |name| Field::GearPair { name };
+            check_node(at("gear1_node"), g.gear1_node)?;
+            check_node(at("gear2_node"), g.gear2_node)?;
             if self.shafts.len() != 2 {
                 return Err(SpecError::ShaftCount(self.shafts.len()));
             }
             if self.shaft_of_node(g.gear1_node) != Some(0) {
                 return Err(SpecError::invalid(
-                    "gear_pair.gear1_node".into(),
+                    at("gear1_node"),
                     g.gear1_node as f64,
                     "gear 1 must sit on shaft 1",
                 ));
             }
             if self.shaft_of_node(g.gear2_node) != Some(1) {
                 return Err(SpecError::invalid(
-                    "gear_pair.gear2_node".into(),
+                    at("gear2_node"),
                     g.gear2_node as f64,
                     "gear 2 must sit on shaft 2",
                 ));
             }
-            crate::gear::mesh::validate_pair(g)?;
+            g.validate()?;
         }
         for s in 0..self.shafts.len() {
             let ratio = self.speed_ratio(s);
             if !ratio.is_finite() {
                 return Err(SpecError::invalid(
-                    format!("shafts[{s}].speed_ratio"),
+                    Field::SpeedRatio { shaft: s },
                     ratio,
                     "needed (finite) when shaft 2 has no gear pair",
                 ));
@@ -572,69 +618,52 @@ impl RotorSpec {
     }
 }
 
-fn validate_shaft(s: usize, shaft: &ShaftSpec) -> Result<(), SpecError> {
-    let m = &shaft.material;
-    let path = |f: &str| format!("shafts[{s}].{f}");
-    positive(path("material.E"), m.youngs_modulus)?;
-    positive(path("material.rho"), m.rho)?;
-    positive(path("material.yield_strength"), m.yield_strength)?;
+fn validate_shaft(shaft: usize, spec: &ShaftSpec) -> Result<(), SpecError> {
+    let m = &spec.material;
+    let material = |name| Field::Material { shaft, name };
+    check(material("E"), m.youngs_modulus, Rule::Positive)?;
+    check(material("rho"), m.rho, Rule::Positive)?;
+    check(material("yield_strength"), m.yield_strength, Rule::Positive)?;
     if !(m.nu > -1.0 && m.nu < 0.5) {
         return Err(SpecError::invalid(
-            path("material.nu"),
+            material("nu"),
             m.nu,
             "must lie in (-1, 0.5)",
         ));
     }
-    if shaft.elements.is_empty() {
+    if spec.elements.is_empty() {
         return Err(SpecError::invalid(
-            path("elements"),
+            Field::Elements { shaft },
             0.0,
             "a shaft needs at least one element",
         ));
     }
-    for (e, el) in shaft.elements.iter().enumerate() {
-        let p = |f: &str| format!("shafts[{s}].elements[{e}].{f}");
-        positive(p("length"), el.length)?;
-        positive(p("outer_radius"), el.outer_radius)?;
-        non_negative(p("inner_radius"), el.inner_radius)?;
+    for (element, el) in spec.elements.iter().enumerate() {
+        let at = |name| Field::Element {
+            shaft,
+            element,
+            name,
+        };
+        check(at("length"), el.length, Rule::Positive)?;
+        check(at("outer_radius"), el.outer_radius, Rule::Positive)?;
+        check(at("inner_radius"), el.inner_radius, Rule::NonNegative)?;
         if el.inner_radius >= el.outer_radius {
             return Err(SpecError::invalid(
-                p("inner_radius"),
+                at("inner_radius"),
                 el.inner_radius,
                 "must be smaller than outer_radius",
             ));
         }
     }
-    if let Some(r) = shaft.speed_ratio {
-        finite(path("speed_ratio"), r)?;
+    if let Some(r) = spec.speed_ratio {
+        check(Field::SpeedRatio { shaft }, r, Rule::Finite)?;
     }
     Ok(())
 }
 
-fn finite(field: String, v: f64) -> Result<(), SpecError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(SpecError::invalid(field, v, "must be finite"))
-    }
-}
-
-fn positive(field: String, v: f64) -> Result<(), SpecError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(SpecError::invalid(field, v, "must be positive and finite"))
-    }
-}
-
-fn non_negative(field: String, v: f64) -> Result<(), SpecError> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(())
-    } else {
-        Err(SpecError::invalid(
-            field,
-            v,
-            "must be non-negative and finite",
-        ))
-    }
+/// `field` = `v` checked against `rule`.
+fn check(field: Field, v: f64, rule: Rule) -> Result<(), SpecError> {
+    rule.check(v)
+        .map(drop)
+        .map_err(|reason| SpecError::invalid(field, v, reason))
 }

@@ -153,7 +153,7 @@ fn every_invalid_field_gives_its_own_error() {
         let mut s = RotorSpec::paper();
         mutate(&mut s);
         let err = s.validate().expect_err(field);
-        assert_eq!(err.field(), Some(field), "{err}");
+        assert_eq!(path(&err).as_deref(), Some(field), "{err}");
         assert!(
             err.to_string().starts_with(field),
             "message names the field: {err}"
@@ -166,7 +166,12 @@ fn every_invalid_field_gives_its_own_error() {
     let mut s = RotorSpec::paper();
     s.gear_pair = None;
     assert_eq!(
-        s.validate().unwrap_err().field(),
+        path(&s.validate().unwrap_err()).as_deref(),
         Some("shafts[1].speed_ratio")
     );
+}
+
+/// The JSON path of the offending field, as a user reads it in the message.
+fn path(e: &SpecError) -> Option<String> {
+    e.field().map(|f| f.to_string())
 }

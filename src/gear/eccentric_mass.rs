@@ -132,8 +132,8 @@ pub enum EccentricMassError {
         /// What the value must satisfy.
         requirement: &'static str,
     },
-    /// An integer model code (`unbalance.model`) that is not 0, 1 or 2.
-    #[error("unbalance model: unknown code {0} (expected 0 none, 1 constant force, 2 dynamic)")]
+    /// An integer model code (`unbalance.model`) that is not one of [`UnbalanceModel::CODES`].
+    #[error("unbalance model: unknown code {0} ({codes})", codes = UnbalanceModel::CODES)]
     UnknownModelCode(i64),
 }
 
@@ -160,7 +160,11 @@ pub enum UnbalanceModel {
 }
 
 impl UnbalanceModel {
-    /// Model from its integer code (0 none, 1 constant force, 2 dynamic).
+    /// The integer codes in words (the FMU's `unbalance.model` description quotes them).
+    pub const CODES: &'static str =
+        "0 none, 1 constant rotating force, 2 dynamic eccentric element";
+
+    /// Model from its integer code ([`Self::CODES`]).
     pub fn from_code(code: i64) -> Result<Self, EccentricMassError> {
         match code {
             0 => Ok(Self::None),

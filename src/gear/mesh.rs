@@ -22,65 +22,10 @@ use faer::Mat;
 use nalgebra::{SVector, Vector3};
 
 use crate::dof::global_dof;
-use crate::error::SpecError;
+use crate::error::{Field, SpecError};
 use crate::gear::geometry::{GearGeometry, Hand};
-use crate::gear::mesh_stiffness::{
-    IsoStiffnessOptions, MeshModel, MeshStiffness, equivalent_mass, mesh_damping,
-};
-use crate::spec::{GearPairSpec, RotorSpec};
-
-/// Mesh stiffness model from the specification.
-fn mesh_model(g: &GearPairSpec) -> Result<MeshModel, SpecError> {
-    Ok(MeshModel::from_code(g.mesh_model, g.mesh_table.clone())?)
-}
-
-fn iso_options(g: &GearPairSpec) -> IsoStiffnessOptions {
-    IsoStiffnessOptions {
-        nominal_torque: g.nominal_torque,
-        ..IsoStiffnessOptions::default()
-    }
-}
-
-/// Check a gear pair's own fields (geometry, stiffness model, scalars).
-pub fn validate_pair(g: &GearPairSpec) -> Result<(), SpecError> {
-    let scalar = |field: &str, v: f64, ok: bool, reason: &'static str| {
-        if ok {
-            Ok(())
-        } else {
-            Err(SpecError::Invalid {
-                field: format!("gear_pair.{field}"),
-                value: v,
-                reason,
-            })
-        }
-    };
-    let d = g.drive_direction;
-    scalar(
-        "drive_direction",
-        d,
-        d == 1.0 || d == -1.0,
-        "must be +1 or -1",
-    )?;
-    let z = g.mesh_damping_ratio;
-    scalar(
-        "mesh_damping_ratio",
-        z,
-        z.is_finite() && z >= 0.0,
-        "must be non-negative and finite",
-    )?;
-    let psi = g.centre_line_angle;
-    scalar("centre_line_angle", psi, psi.is_finite(), "must be finite")?;
-    let t = g.nominal_torque;
-    scalar(
-        "nominal_torque",
-        t,
-        t.is_finite() && t > 0.0,
-        "must be positive and finite",
-    )?;
-    let geometry = GearGeometry::new(&g.gears)?;
-    MeshStiffness::new(&geometry, mesh_model(g)?, &iso_options(g))?;
-    Ok(())
-}
+use crate::gear::mesh_stiffness::{MeshStiffness, equivalent_mass, mesh_damping};
+use crate::spec::RotorSpec;
 
 /// The assembled gear mesh of a rotor.
 #[derive(Debug, Clone)]
@@ -108,7 +53,7 @@ impl GearMesh {
             return Ok(None);
         };
         let geometry = GearGeometry::new(&g.gears)?;
-        let stiffness = MeshStiffness::new(&geometry, mesh_model(g)?, &iso_options(g))?;
+        let stiffness = MeshStiffness::new(&geometry, g.stiffness_model()?, &g.iso_options())?;
         let bb = geometry.base_helix_angle;
         let at = geometry.working_pressure_angle;
         let s = g.drive_direction;
@@ -147,13 +92,13 @@ impl GearMesh {
                 .sum()
         };
         let (ip1, ip2) = (ip(g.gear1_node), ip(g.gear2_node));
-        for (field, node, value) in [
-            ("gear_pair.gear1_node", g.gear1_node, ip1),
-            ("gear_pair.gear2_node", g.gear2_node, ip2),
+        for (name, node, value) in [
+            ("gear1_node", g.gear1_node, ip1),
+            ("gear2_node", g.gear2_node, ip2),
         ] {
             if value <= 0.0 {
                 return Err(SpecError::Invalid {
-                    field: field.into(),
+                    field: Field::GearPair { name },
                     value: node as f64,
                     reason: "a gear node needs a disk with polar inertia (mesh damping)",
                 });

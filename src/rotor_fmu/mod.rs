@@ -33,9 +33,11 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::error::Field;
 use crate::fmi::variables::*;
 use crate::fmi::{BuildEnv, FmuModel, Inputs, ParameterValues, StepFailure};
 use crate::gear::eccentric_mass::UnbalanceModel;
+use crate::gear::mesh_stiffness::MeshModel;
 use crate::simulation::{
     Inputs as SimInputs, Outputs, SimState, Simulation, SimulationOptions, StepError,
 };
@@ -215,20 +217,20 @@ fn stage_from_parameters(p: &Params<'_>, nominal_torque: f64) -> Result<StagePar
         "must lie in (0, 35) deg",
     )?;
     let mesh_model = i64::from(p.0.integer(VR_MESH_MODEL));
-    match mesh_model {
-        0 | 1 => {}
-        2 => {
+    match MeshModel::from_code(mesh_model, None) {
+        Ok(MeshModel::ConstantMean | MeshModel::TimeVarying) => {}
+        Ok(MeshModel::Table(_)) => {
             return Err(bad(
                 "mesh.model",
-                2,
+                mesh_model,
                 "the table model needs a mesh_table: give it in a model.config JSON file",
             ));
         }
-        other => {
+        Err(_) => {
             return Err(bad(
                 "mesh.model",
-                other,
-                "unknown code (0 = constant mean, 1 = time-varying, 2 = table)",
+                mesh_model,
+                &format!("unknown code ({})", MeshModel::CODES),
             ));
         }
     }
@@ -268,30 +270,29 @@ fn stage_from_parameters(p: &Params<'_>, nominal_torque: f64) -> Result<StagePar
 
 /// The FMU parameters behind a field of the specification built from them (the context
 /// of a library error that the parameter checks above did not catch).
-fn parameters_of(field: &str) -> &'static str {
-    const GEARS: &str = "gear parameters (gear.normal_module, gear1.teeth, gear2.teeth, \
-                         gear.helix_angle, gear.normal_pressure_angle, gear.face_width)";
-    let f = |prefix: &str| field.starts_with(prefix) || field.contains(prefix);
-    if f("gear_pair.gears") {
-        GEARS
-    } else if f("gear_pair") {
-        "gear pair parameters (gear.*, mesh.model, input_torque as the nominal torque)"
-    } else if f("material") {
-        "material parameters (material.*)"
-    } else if f("elements") {
-        "shaft parameters (shaft.length, shaft.radius, shaft.elements)"
-    } else if f("bearings") {
-        "bearing parameters (bearing.*)"
-    } else if f("axial_stops") {
-        "bearing.kx_stop"
-    } else if f("disks") {
-        "gear body parameters (gear1.mass, gear1.Id, gear1.Ip, gear2.*)"
-    } else if f("unbalances") {
-        "unbalance parameters (unbalance1.*, unbalance2.*)"
-    } else if f("load_coupling") {
-        "load parameters (load.*)"
-    } else {
-        "the rotor built from the parameters"
+fn parameters_of(field: Option<Field>) -> &'static str {
+    match field {
+        Some(Field::GearPair { name: "gears" }) => {
+            "gear parameters (gear.normal_module, gear1.teeth, gear2.teeth, \
+             gear.helix_angle, gear.normal_pressure_angle, gear.face_width)"
+        }
+        Some(Field::GearPair { .. }) => {
+            "gear pair parameters (gear.*, mesh.model, input_torque as the nominal torque)"
+        }
+        Some(Field::Material { .. }) => "material parameters (material.*)",
+        Some(Field::Elements { .. } | Field::Element { .. }) => {
+            "shaft parameters (shaft.length, shaft.radius, shaft.elements)"
+        }
+        Some(Field::Bearing { .. }) => "bearing parameters (bearing.*)",
+        Some(Field::AxialStop { .. }) => "bearing.kx_stop",
+        Some(Field::Disk { .. }) => {
+            "gear body parameters (gear1.mass, gear1.Id, gear1.Ip, gear2.*)"
+        }
+        Some(Field::Unbalance { .. }) => "unbalance parameters (unbalance1.*, unbalance2.*)",
+        Some(Field::LoadCoupling { .. }) => "load parameters (load.*)",
+        Some(Field::SpeedRatio { .. } | Field::DriveNode) | None => {
+            "the rotor built from the parameters"
+        }
     }
 }
 
@@ -395,12 +396,12 @@ impl FmuModel for RotorFmu {
         let torque = p.finite(VR_INPUT_TORQUE, "input_torque")?;
         let speed_rpm = p.finite(VR_INPUT_SPEED, "input_speed")?;
         let unbalance_code = params.integer(VR_UNBALANCE_MODEL);
-        let unbalance_model = UnbalanceModel::from_code(i64::from(unbalance_code))
-            .map_err(|_| {
+        let unbalance_model =
+            UnbalanceModel::from_code(i64::from(unbalance_code)).map_err(|_| {
                 bad(
                     "unbalance.model",
                     unbalance_code,
-                    "unknown code (0 = none, 1 = constant rotating force, 2 = dynamic eccentric element)",
+                    &format!("unknown code ({})", UnbalanceModel::CODES),
                 )
             })?;
         let faithful = params.integer(VR_UNBALANCE_PAPER_FAITHFUL);
@@ -459,7 +460,7 @@ impl FmuModel for RotorFmu {
             let stage = stage_from_parameters(&p, nominal)?;
             let spec = RotorSpec::from_stage(&stage);
             spec.validate()
-                .map_err(|e| format!("{}: {e}", parameters_of(e.field().unwrap_or_default())))?;
+                .map_err(|e| format!("{}: {e}", parameters_of(e.field())))?;
             spec
         } else {
             spec_from_config(config, env.resources)?
@@ -867,6 +868,20 @@ mod tests {
         other[STATE_HEADER..STATE_HEADER + 8].copy_from_slice(&f64::NAN.to_le_bytes());
         assert!(m.restore_state(&other).unwrap_err().contains("not finite"));
         m.restore_state(&bytes).unwrap();
+    }
+
+    #[test]
+    fn model_switch_descriptions_quote_the_codes() {
+        for (name, codes) in [
+            ("mesh.model", MeshModel::CODES),
+            ("unbalance.model", UnbalanceModel::CODES),
+        ] {
+            let v = variable_by_name(name).unwrap();
+            assert!(
+                v.description.contains(codes),
+                "modelDescription.xml: the description of {name} must quote {codes:?}"
+            );
+        }
     }
 
     #[test]

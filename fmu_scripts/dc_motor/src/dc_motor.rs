@@ -18,6 +18,7 @@
 //! with the integrator itself bounded to ±U_max. Integrated by classical RK4 with a
 //! substep of at most `dt_max` (default 1e-5 s, ≪ L/R = 20 ms and J R/k² = 10 ms).
 
+use helical_gear_rotor::checks::Rule;
 use std::f64::consts::PI;
 
 /// rpm → rad/s.
@@ -72,28 +73,20 @@ impl Default for MotorParams {
 impl MotorParams {
     /// Checks signs and finiteness; the message names the parameter.
     pub fn validate(&self) -> Result<(), String> {
-        let positive = [
-            ("motor.R", self.r),
-            ("motor.L", self.l),
-            ("motor.k_t", self.k_t),
-            ("motor.k_e", self.k_e),
-            ("motor.J", self.j),
-            ("controller.u_max", self.u_max),
-            ("solver.dt", self.dt_max),
-        ];
-        for (name, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("{name} = {v} must be finite and > 0"));
-            }
-        }
-        for (name, v) in [
-            ("motor.b", self.b),
-            ("controller.kp", self.kp),
-            ("controller.ki", self.ki),
+        for (name, v, rule) in [
+            ("motor.R", self.r, Rule::Positive),
+            ("motor.L", self.l, Rule::Positive),
+            ("motor.k_t", self.k_t, Rule::Positive),
+            ("motor.k_e", self.k_e, Rule::Positive),
+            ("motor.J", self.j, Rule::Positive),
+            ("controller.u_max", self.u_max, Rule::Positive),
+            ("solver.dt", self.dt_max, Rule::Positive),
+            ("motor.b", self.b, Rule::NonNegative),
+            ("controller.kp", self.kp, Rule::NonNegative),
+            ("controller.ki", self.ki, Rule::NonNegative),
         ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("{name} = {v} must be finite and >= 0"));
-            }
+            rule.check(v)
+                .map_err(|reason| format!("{name} = {v}: {reason}"))?;
         }
         Ok(())
     }

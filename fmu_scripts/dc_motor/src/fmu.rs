@@ -4,6 +4,7 @@
 
 use crate::dc_motor::{DcMotor, Drive, MotorParams, MotorState, RPM};
 use crate::variables::*;
+use helical_gear_rotor::checks::Rule;
 use helical_gear_rotor::fmi::{BuildEnv, FmuModel, Inputs, ParameterValues, StepFailure};
 
 /// The motor FMU's model.
@@ -20,11 +21,9 @@ helical_gear_rotor::export_fmi2!(DcMotorFmu);
 
 fn finite(p: &ParameterValues, vr: u32, name: &str) -> Result<f64, String> {
     let v = p.real(vr);
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("{name} = {v} must be finite"))
-    }
+    Rule::Finite
+        .check(v)
+        .map_err(|rule| format!("{name} = {v}: {rule}"))
 }
 
 impl FmuModel for DcMotorFmu {

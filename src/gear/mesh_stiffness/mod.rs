@@ -37,7 +37,7 @@ pub const N_PER_MM_UM: f64 = 1.0e9;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum MeshError {
     /// Unknown integer code for [`MeshModel`].
-    #[error("unknown mesh model code {code} (0 = constant mean, 1 = time varying, 2 = table)")]
+    #[error("unknown mesh model code {code} ({codes})", codes = MeshModel::CODES)]
     UnknownModelCode {
         /// Offending code.
         code: i64,
@@ -273,6 +273,9 @@ pub enum MeshModel {
 }
 
 impl MeshModel {
+    /// The integer codes in words (the FMU's `mesh.model` description quotes them).
+    pub const CODES: &'static str = "0 constant mean, 1 time-varying, 2 table";
+
     /// Integer code of the model (0, 1, 2).
     pub fn code(&self) -> i64 {
         match self {
