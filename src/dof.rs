@@ -32,3 +32,12 @@ pub fn global_dof(node: usize, local: usize) -> usize {
 pub fn node_of(dof: usize) -> usize {
     dof / NODE_DOF + 1
 }
+
+/// "DOF 27 (node 5, local 3)": a global DOF for messages.
+pub fn describe(dof: usize) -> String {
+    format!(
+        "DOF {dof} (node {}, local {})",
+        node_of(dof),
+        dof % NODE_DOF
+    )
+}

@@ -1,4 +1,4 @@
-//! The reduced-coordinate solver of [`Simulation`]: the full fast path's step
+//! The reduced-coordinate solver of [`Simulation`](super::Simulation): the full fast path's step
 //! (acceleration-form Newmark, Woodbury update of the time-varying mesh and eccentric
 //! terms) on q = T η, T from [`crate::solver::modal_reduction`] (TᵀM0T = I).
 //!
@@ -13,21 +13,25 @@
 use faer::Mat;
 use nalgebra::DMatrix;
 
-use super::{
-    DenseSystem, Inputs, SimState, Simulation, SolverKind, StepError, VaryingContext,
-    gyro_fixed_point, gyro_reference, newmark_dense, varying_terms, woodbury_coefficients,
-};
+use super::cache::FactorCache;
+use super::dense::{DenseSystem, newmark_dense};
+use super::driver::{FastStep, fast_step, gyro_fixed_point};
+use super::varying::{VaryingContext, varying_terms};
+use super::{Inputs, SimState, SolverKind, StepContext, StepError, System};
+use crate::dof::{self, global_dof};
 use crate::error::AnalysisError;
-use crate::gear::eccentric_mass::UnbalanceModel;
+use crate::gear::eccentric_mass::{NODE_DOFS, UnbalanceModel};
 use crate::solver::banded::BlockBand;
 use crate::solver::kernels::{SubMatVec, axpy, dot};
 use crate::solver::modal_reduction::ReductionBasis;
 use crate::solver::newmark::NewmarkConstants;
+use crate::solver::woodbury::woodbury_coefficients;
+use crate::spec::RotorSpec;
 use crate::structure::modal::complex_modes;
 
 /// The reduced model and its per-(Δt, Ω) factorizations.
 #[derive(Debug, Clone)]
-pub(super) struct Reduced {
+pub(super) struct ReducedPath {
     basis: ReductionBasis,
     r: usize,
     /// TᵀK0T (no mesh), Tᵀ C0 T, TᵀGT: r × r column-major.
@@ -45,17 +49,13 @@ pub(super) struct Reduced {
     wb: Vec<usize>,
     /// Largest 2-norm of a row of T: |q_i| ≤ tmax ‖η‖.
     tmax: f64,
-    caches: Vec<Cache>,
-    factorizations: u64,
-    /// The factorization speed Ω_c the last step used.
-    gyro_speed: f64,
+    cache: FactorCache<Factors>,
     work: Work,
 }
 
+/// The reduced effective matrix of one (Δt, Ω_c), inverted, with its products.
 #[derive(Debug, Clone)]
-struct Cache {
-    dt: f64,
-    omega: f64,
+struct Factors {
     /// [A | B | P·loads], r × (2r + n_loads) column-major.
     abz: Vec<f64>,
     /// P times the Woodbury basis (Z), r × rank.
@@ -129,7 +129,7 @@ pub(super) fn frequencies(
     Ok((rest, at_speed))
 }
 
-impl Reduced {
+impl ReducedPath {
     /// The reduced model from its basis, TᵀGT and the constant bands (solver order);
     /// `drive`, the mesh's and the unbalances' DOFs are solver indices.
     #[allow(clippy::too_many_arguments)]
@@ -181,7 +181,7 @@ impl Reduced {
             .sqrt();
         let rank = wb.len();
         let nu = ecc_idx.len();
-        Reduced {
+        ReducedPath {
             work: Work {
                 qt: vec![0.0; r],
                 vt: vec![0.0; r],
@@ -210,9 +210,7 @@ impl Reduced {
             ecc_col,
             wb,
             tmax,
-            caches: Vec::new(),
-            factorizations: 0,
-            gyro_speed: 0.0,
+            cache: FactorCache::new(),
         }
     }
 
@@ -226,12 +224,7 @@ impl Reduced {
     }
 
     pub(super) fn factorizations(&self) -> u64 {
-        self.factorizations
-    }
-
-    /// The factorization speed Ω_c the last step used.
-    pub(super) fn gyro_speed(&self) -> f64 {
-        self.gyro_speed
+        self.cache.built()
     }
 
     fn load(&self, l: usize) -> &[f64] {
@@ -323,7 +316,7 @@ impl Reduced {
     /// initial acceleration).
     pub(super) fn system(
         &self,
-        sim: &Simulation,
+        sys: &System,
         angle: f64,
         inputs: &Inputs,
         eta: &[f64],
@@ -334,7 +327,7 @@ impl Reduced {
         let mut c = at(&self.c0) + at(&self.g) * faer::Scale(inputs.speed);
         let mut k = at(&self.k);
         let mut f: Vec<f64> = self.load(0).iter().map(|x| x * inputs.torque).collect();
-        if let (Some(mesh), Some(l)) = (&sim.model.mesh, self.mesh_col) {
+        if let (Some(mesh), Some(l)) = (&sys.model.mesh, self.mesh_col) {
             let b = self.load(l);
             let kn = mesh.normal_stiffness(mesh.mesh_phase(angle));
             for j in 0..r {
@@ -344,8 +337,8 @@ impl Reduced {
                 }
             }
         }
-        let model = sim.options.unbalance_model;
-        for (u_i, u) in sim.unbalances.iter().enumerate() {
+        let model = sys.options.unbalance_model;
+        for (u_i, u) in sys.unbalances.iter().enumerate() {
             let rows: Vec<&[f64]> = (0..4)
                 .map(|a| self.load(self.ecc_col + 4 * u_i + a))
                 .collect();
@@ -354,10 +347,10 @@ impl Reduced {
             } else {
                 0.0
             };
-            let (th, thd, thdd) = Simulation::nominal(u, angle, inputs);
+            let (th, thd, thdd) = u.nominal(angle, inputs);
             let t = u
                 .linearized(twist)
-                .terms(model, th, thd, thdd, sim.options.paper_faithful);
+                .terms(model, th, thd, thdd, sys.options.paper_faithful);
             // TᵀM0T = I already holds the constant eccentric mass of the dynamic element.
             let mut dm = t.m;
             if model == UnbalanceModel::Dynamic {
@@ -386,21 +379,29 @@ impl Reduced {
         DenseSystem { m, c, k, f }
     }
 
-    /// Index of the factorization for (Δt, Ω), computing it if needed (keeps two).
+    /// Index of the factorization for (Δt, Ω), computing it if needed.
     fn cache_index(
         &mut self,
         nc: &NewmarkConstants,
         omega: f64,
-        (gamma, beta): (f64, f64),
+        newmark: (f64, f64),
         time: f64,
     ) -> Result<usize, StepError> {
-        if let Some(i) = self
-            .caches
-            .iter()
-            .position(|c| c.dt == nc.dt && c.omega == omega)
-        {
+        if let Some(i) = self.cache.find(nc.dt, omega) {
             return Ok(i);
         }
+        let factors = self.factorize(nc, omega, newmark, time)?;
+        Ok(self.cache.insert(nc.dt, omega, factors))
+    }
+
+    /// P = (I + γΔt C̃ + βΔt² K̃)⁻¹ at (Δt, Ω) with its products.
+    fn factorize(
+        &self,
+        nc: &NewmarkConstants,
+        omega: f64,
+        (gamma, beta): (f64, f64),
+        time: f64,
+    ) -> Result<Factors, StepError> {
         let r = self.r;
         let dt = nc.dt;
         let ceff = DMatrix::from_fn(r, r, |i, j| self.c0[j * r + i] + omega * self.g[j * r + i]);
@@ -433,59 +434,41 @@ impl Reduced {
                 btz[j * rank + k] = dot(self.load(ck), z);
             }
         }
-        self.factorizations += 1;
-        if self.caches.len() == 2 {
-            self.caches.remove(0);
-        }
-        self.caches.push(Cache {
-            dt,
-            omega,
-            abz,
-            zw,
-            pg,
-            btz,
-        });
-        Ok(self.caches.len() - 1)
+        Ok(Factors { abz, zw, pg, btz })
     }
 
-    /// One step from `sim`'s state into the work's next (η, η̇, η̈) (taken by
-    /// [`Reduced::swap_state`]); on error nothing changes.
-    pub(super) fn advance(
-        &mut self,
-        sim: &Simulation,
-        nc: &NewmarkConstants,
-        angle: f64,
-        next: &Inputs,
-        time: f64,
-        step_no: u64,
-    ) -> Result<(), StepError> {
+    /// One step into the work's next (η, η̇, η̈) (taken by [`ReducedPath::commit`]),
+    /// checked for divergence; the Ω_c the state keeps. On error nothing changes.
+    pub(super) fn advance(&mut self, ctx: &StepContext<'_>) -> Result<f64, StepError> {
+        let (sys, st, step) = (ctx.sys, ctx.state, ctx.step);
         let r = self.r;
-        let modal = &sim.state.modal;
-        match sim.options.solver {
-            SolverKind::Fast => self.fast_increment(sim, nc, angle, next)?,
+        let modal = &st.modal;
+        let gyro_speed = match sys.options.solver {
+            SolverKind::Fast => fast_step(self, ctx)?,
             SolverKind::DenseReference => {
-                let sys = self.system(sim, angle, next, &modal[..r]);
-                let dq = newmark_dense(&sys, nc, &modal[..r], &modal[r..2 * r], &modal[2 * r..])
-                    .map_err(|_| StepError::Singular {
-                        time: sim.state.time,
-                    })?;
+                let dense = self.system(sys, step.angle, &step.next, &modal[..r]);
+                let (eta, etad, etadd) = (&modal[..r], &modal[r..2 * r], &modal[2 * r..]);
+                let dq = newmark_dense(&dense, &step.nc, eta, etad, etadd)
+                    .map_err(|_| StepError::Singular { time: st.time })?;
                 self.work.dq.copy_from_slice(&dq);
+                st.gyro_speed
             }
-        }
+        };
+        let (time, number) = (step.time, step.number);
         let w = &mut self.work;
         w.next.copy_from_slice(modal);
         let (q, rest) = w.next.split_at_mut(r);
         let (qd, qdd) = rest.split_at_mut(r);
-        nc.update(q, qd, qdd, &w.dq);
+        step.nc.update(q, qd, qdd, &w.dq);
         if w.next.iter().any(|v| !v.is_finite()) {
             return Err(StepError::Diverged {
                 time,
-                step: step_no,
+                step: number,
                 reason: "non-finite modal coordinate".into(),
             });
         }
         // |q_i| ≤ tmax ‖η‖: form q = T η only when the bound reaches the limit.
-        let limit = sim.options.divergence_limit;
+        let limit = sys.options.divergence_limit;
         let norm = w.next[..r].iter().map(|v| v * v).sum::<f64>().sqrt();
         if norm * self.tmax > limit {
             let n = self.basis.n;
@@ -494,19 +477,22 @@ impl Reduced {
                 axpy(&mut x, self.basis.column(j), e);
             }
             if let Some((k, v)) = x.iter().enumerate().find(|(_, v)| v.abs() > limit) {
-                let i = sim.perm[k];
                 return Err(StepError::Diverged {
                     time,
-                    step: step_no,
+                    step: number,
                     reason: format!(
-                        "DOF {i} (node {}, local {}) = {v:e} beyond the limit {limit}",
-                        i / 6 + 1,
-                        i % 6
+                        "{} = {v:e} beyond the limit {limit}",
+                        dof::describe(sys.constant.perm[k])
                     ),
                 });
             }
         }
-        Ok(())
+        Ok(gyro_speed)
+    }
+
+    /// Swap the accepted step's (η, η̇, η̈) into `modal`.
+    pub(super) fn commit(&mut self, modal: &mut Vec<f64>) {
+        std::mem::swap(modal, &mut self.work.next);
     }
 
     /// y ← η̈_{n+1} from y0 (ΔΩ PG̃ ṽ already subtracted): W(y0), then the gyroscopic
@@ -534,7 +520,7 @@ impl Reduced {
             out.iter_mut().for_each(|v| *v = 0.0);
             pulp::Arch::new().dispatch(SubMatVec {
                 y: out,
-                m: &self.caches[ci].pg,
+                m: &self.cache.get(ci).pg,
                 c: &scaled,
             });
             self.woodbury(ci, out, time)?;
@@ -561,7 +547,7 @@ impl Reduced {
             w.bty[k] = dot(&self.loads[ck * r..(ck + 1) * r], y);
         }
         let col0 = usize::from(self.mesh_col.is_some());
-        let cache = &self.caches[ci];
+        let cache = self.cache.get(ci);
         let pair = (&mut w.cap[..], &mut w.x[..]);
         if !woodbury_coefficients(&w.s, &cache.btz, &w.bty, pair, rank, col0) {
             return Err(StepError::Singular { time });
@@ -573,43 +559,22 @@ impl Reduced {
         });
         Ok(())
     }
+}
 
-    /// Swap the computed next state in.
-    pub(super) fn swap_state(&mut self, modal: &mut Vec<f64>) {
-        std::mem::swap(modal, &mut self.work.next);
-    }
-
+impl FastStep for ReducedPath {
     /// The reduced fast step's increment Δη into `work.dq`. A speed Ω other than the
-    /// factorization's Ω_c is handled as in the full path (`Simulation::fast_increment`):
+    /// factorization's Ω_c is handled as in the full path (`driver.rs`):
     /// η̈ = W(y0 − ΔΩ PG̃ (ṽ + γΔt η̈)) by fixed-point iteration, W the Woodbury correction.
-    fn fast_increment(
-        &mut self,
-        sim: &Simulation,
-        nc: &NewmarkConstants,
-        angle: f64,
-        next: &Inputs,
-    ) -> Result<(), StepError> {
-        let omega_c = gyro_reference(sim.state.gyro_speed, next.speed);
-        self.fast_increment_at(sim, nc, angle, next, omega_c)
-    }
-
-    fn fast_increment_at(
-        &mut self,
-        sim: &Simulation,
-        nc: &NewmarkConstants,
-        angle: f64,
-        next: &Inputs,
-        omega_c: f64,
-    ) -> Result<(), StepError> {
-        self.gyro_speed = omega_c;
-        let exact = omega_c == next.speed;
-        let (gamma, beta) = (sim.options.newmark.gamma, sim.options.newmark.beta);
-        let ci = self.cache_index(nc, omega_c, (gamma, beta), sim.state.time)?;
+    fn attempt(&mut self, ctx: &StepContext<'_>, omega_c: f64) -> Result<bool, StepError> {
+        let (sys, st, step) = (ctx.sys, ctx.state, ctx.step);
+        let (nc, next) = (&step.nc, &step.next);
+        let (gamma, beta) = (sys.options.newmark.gamma, sys.options.newmark.beta);
+        let ci = self.cache_index(nc, omega_c, (gamma, beta), st.time)?;
         let r = self.r;
         let dt = nc.dt;
         let (c_q, c_v) = (dt * dt * (0.5 - beta), dt * (1.0 - gamma));
         let (bdt2, gdt) = (beta * dt * dt, gamma * dt);
-        let modal = &sim.state.modal;
+        let modal = &st.modal;
         let (eta, etad, etadd) = (&modal[..r], &modal[r..2 * r], &modal[2 * r..]);
         let w = &mut self.work;
         for i in 0..r {
@@ -625,18 +590,19 @@ impl Reduced {
             let row = load(self.ecc_col + 4 * u + 3);
             *e = [dot(row, &w.qt), dot(row, &w.vt), dot(row, eta)];
         }
-        let ctx = VaryingContext {
-            mesh: sim.model.mesh.as_ref(),
-            unbalances: &sim.unbalances,
-            options: &sim.options,
-            angle,
+        let vctx = VaryingContext {
+            mesh: sys.model.mesh.as_ref(),
+            unbalances: &sys.unbalances,
+            model: sys.options.unbalance_model,
+            paper_faithful: sys.options.paper_faithful,
+            angle: step.angle,
             next,
             bdt2,
             gdt,
         };
         let rank = self.wb.len();
         let mesh_load = varying_terms(
-            &ctx,
+            &vctx,
             mesh_pred,
             &w.ecc_state,
             rank,
@@ -660,7 +626,7 @@ impl Reduced {
                 *c = -v;
             }
         }
-        let cache = &self.caches[ci];
+        let cache = self.cache.get(ci);
         w.y.iter_mut().for_each(|v| *v = 0.0);
         let arch = pulp::Arch::new();
         arch.dispatch(SubMatVec {
@@ -668,7 +634,7 @@ impl Reduced {
             m: &cache.abz,
             c: &w.coef,
         });
-        let d_omega = next.speed - cache.omega;
+        let d_omega = next.speed - self.cache.omega(ci);
         if d_omega != 0.0 {
             for (c, v) in w.scaled.iter_mut().zip(&w.vt) {
                 *c = d_omega * v;
@@ -681,21 +647,41 @@ impl Reduced {
         }
         // The work vectors are taken out for the solve and always put back.
         let mut y = std::mem::take(&mut self.work.y);
-        let settled = self.accelerations(ci, &mut y, gdt * d_omega, sim.state.time);
+        let settled = self.accelerations(ci, &mut y, gdt * d_omega, st.time);
         self.work.y = y;
         if !settled? {
-            return if exact {
-                Err(StepError::Singular {
-                    time: sim.state.time,
-                })
-            } else {
-                self.fast_increment_at(sim, nc, angle, next, next.speed)
-            };
+            return Ok(false);
         }
         let w = &mut self.work;
         for i in 0..r {
             w.dq[i] = dt * etad[i] + c_q * etadd[i] + bdt2 * w.y[i];
         }
-        Ok(())
+        Ok(true)
     }
+}
+
+/// Solver indices of the attachment DOFs of a modal reduction: all six DOFs of both gear
+/// nodes (mesh force along v, eccentric forces), x, y, z, θx of unbalanced nodes, the
+/// drive's θx and the load coupling's θx. Attachments at the bearings' y, z were measured
+/// (paper case, m = 40): they change the bearing forces by < 3e-4 relative but add 8
+/// coordinates (+30 % per step), so they are left out — no load acts there.
+pub(super) fn attachment_dofs(spec: &RotorSpec, iperm: &[usize]) -> Vec<usize> {
+    let mut dofs = Vec::new();
+    if let Some(g) = &spec.gear_pair {
+        for node in [g.gear1_node, g.gear2_node] {
+            dofs.extend((0..dof::NODE_DOF).map(|a| global_dof(node, a)));
+        }
+    }
+    for u in &spec.unbalances {
+        dofs.extend(NODE_DOFS.map(|a| global_dof(u.node, a)));
+    }
+    dofs.push(global_dof(spec.drive_node, dof::THETA_X));
+    if let Some(l) = &spec.load_coupling {
+        dofs.push(global_dof(l.node, dof::THETA_X));
+    }
+    let mut seen = std::collections::BTreeSet::new();
+    dofs.into_iter()
+        .filter(|d| seen.insert(*d))
+        .map(|d| iperm[d])
+        .collect()
 }

@@ -6,3 +6,4 @@ pub mod banded;
 pub mod kernels;
 pub mod modal_reduction;
 pub mod newmark;
+pub mod woodbury;

@@ -1,0 +1,117 @@
+//! The dense reference: re-forms M, C, K and F of the whole system every step from the
+//! dense global matrices and the full eccentric terms, and LU-factors K̄ (faer; the paper's
+//! algorithm, Section 4). It shares no solver code with the fast paths and is their oracle
+//! (tests/simulation.rs, tests/modal_reduction.rs). The start's static solution and
+//! consistent acceleration are dense solves as well.
+
+use faer::Mat;
+
+use super::{Inputs, System};
+use crate::dof::global_dof;
+use crate::error::AnalysisError;
+use crate::gear::eccentric_mass::{DOF_THETA_X, NODE_DOFS};
+use crate::solver::newmark::NewmarkConstants;
+
+/// A dense system M q̈ + C q̇ + K q = F.
+pub(super) struct DenseSystem {
+    pub m: Mat<f64>,
+    pub c: Mat<f64>,
+    pub k: Mat<f64>,
+    pub f: Vec<f64>,
+}
+
+impl System {
+    /// Dense M, C, K and F of the whole system (model order) at a driver angle and inputs,
+    /// the eccentric elements linearized about the twist of the model-order `q`.
+    pub(super) fn dense_system(&self, angle: f64, inputs: &Inputs, q: &[f64]) -> DenseSystem {
+        let n = self.model.dof_count();
+        let mut m = self.model.mass.clone();
+        let mut c = &self.constant.c0_dense + &self.model.gyroscopic * faer::Scale(inputs.speed);
+        let mut k = self.model.stiffness.clone();
+        let mut f = vec![0.0; n];
+        f[self.constant.drive_dof] += inputs.torque;
+        if let Some(mesh) = &self.model.mesh {
+            mesh.add_scaled_to(&mut k, mesh.normal_stiffness(mesh.mesh_phase(angle)));
+            mesh.add_scaled_to(&mut c, mesh.damping);
+        }
+        for u in &self.unbalances {
+            let (th, thd, thdd) = u.nominal(angle, inputs);
+            let twist = u.reference_twist(self.options.unbalance_model, q);
+            let t = u.linearized(twist).terms(
+                self.options.unbalance_model,
+                th,
+                thd,
+                thdd,
+                self.options.paper_faithful,
+            );
+            let d = NODE_DOFS.map(|a| global_dof(u.node, a));
+            for i in 0..4 {
+                // K_u acts on θx − twist (the linearization point).
+                f[d[i]] += t.f[i] + t.k[(i, DOF_THETA_X)] * twist;
+                for j in 0..4 {
+                    m[(d[i], d[j])] += t.m[(i, j)];
+                    c[(d[i], d[j])] += t.c[(i, j)];
+                    k[(d[i], d[j])] += t.k[(i, j)];
+                }
+            }
+        }
+        DenseSystem { m, c, k, f }
+    }
+
+    /// Static displacement (model order) under a drive torque with the mean mesh
+    /// stiffness, no unbalance: (K + k̄_n v vᵀ) q = F.
+    pub(super) fn static_solution(&self, torque: f64) -> Result<Vec<f64>, AnalysisError> {
+        let n = self.model.dof_count();
+        let k = &self.model.stiffness + self.model.mean_mesh_stiffness();
+        let mut f = Mat::<f64>::zeros(n, 1);
+        f[(self.constant.drive_dof, 0)] = torque;
+        solve_dense(k, f)
+    }
+}
+
+/// q̈ from M q̈ = F − C q̇ − K q (the consistent acceleration of a state).
+pub(super) fn acceleration(
+    sys: DenseSystem,
+    q: &[f64],
+    qd: &[f64],
+) -> Result<Vec<f64>, AnalysisError> {
+    let rhs = col(&sys.f) - &sys.c * col(qd) - &sys.k * col(q);
+    solve_dense(sys.m, rhs)
+}
+
+/// Newmark increment Δq of a dense system: K̄ Δq = F − K q + M(a2 q̇ + a3 q̈) + C(a4 q̇ + a5 q̈)
+/// with K̄ = K + a0 M + a1 C (the paper's algorithm).
+pub(super) fn newmark_dense(
+    sys: &DenseSystem,
+    nc: &NewmarkConstants,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+) -> Result<Vec<f64>, AnalysisError> {
+    let a = nc.a;
+    let (q, qd, qdd) = (col(q), col(qd), col(qdd));
+    let wm = &qd * faer::Scale(a[2]) + &qdd * faer::Scale(a[3]);
+    let wc = &qd * faer::Scale(a[4]) + &qdd * faer::Scale(a[5]);
+    let rhs = col(&sys.f) - &sys.k * &q + &sys.m * &wm + &sys.c * &wc;
+    let kbar = &sys.k + &sys.m * faer::Scale(a[0]) + &sys.c * faer::Scale(a[1]);
+    solve_dense(kbar, rhs)
+}
+
+/// A column vector.
+pub(super) fn col(v: &[f64]) -> Mat<f64> {
+    Mat::from_fn(v.len(), 1, |i, _| v[i])
+}
+
+/// Dense LU solve A x = b (faer, partial pivoting); a non-finite result is an error.
+fn solve_dense(a: Mat<f64>, b: Mat<f64>) -> Result<Vec<f64>, AnalysisError> {
+    use faer::linalg::solvers::Solve;
+    let x = a.partial_piv_lu().solve(&b);
+    let out: Vec<f64> = (0..x.nrows()).map(|i| x[(i, 0)]).collect();
+    if out.iter().all(|v| v.is_finite()) {
+        Ok(out)
+    } else {
+        Err(AnalysisError::EigenSolver(
+            "singular system in a dense solve".into(),
+        ))
+    }
+}

@@ -1,0 +1,390 @@
+//! Setting the simulation up: the assembled model in the solver's DOF order, the natural
+//! frequencies of the coupled system, the Rayleigh band (paper eq. 33–34), the automatic
+//! internal step, the solver (full or reduced) and the start: static equilibrium under the
+//! initial torque and the consistent initial acceleration (docs/model.md#time-integration).
+
+use std::cell::OnceCell;
+
+use super::constant::{Constant, permute, solver_order};
+use super::dense::acceleration;
+use super::fast::FullPath;
+use super::reduced::{self, ReducedPath, attachment_dofs};
+use super::varying::Unbalance;
+use super::{
+    InitialCondition, Inputs, Path, SetupError, SimState, Simulation, SimulationOptions, System,
+};
+use crate::checks::Rule;
+use crate::dof::{self, global_dof};
+use crate::error::AnalysisError;
+use crate::gear::eccentric_mass::{EccentricMass, NODE_DOFS, UnbalanceModel};
+use crate::solver::banded::BlockBand;
+use crate::solver::modal_reduction::{ReductionBasis, Structure, reduction_basis};
+use crate::spec::RotorSpec;
+use crate::structure::RotorModel;
+use crate::structure::modal::{complex_modes, undamped_modes};
+use crate::structure::rayleigh::Rayleigh;
+
+/// Full models up to this many DOF (64 elements per shaft) report the natural frequencies
+/// of the dense gyroscopic analysis; larger ones those of a Ritz basis of
+/// [`RITZ_FREQUENCY_MODES`] modes plus the attachment vectors (the lowest ten agree with
+/// the dense analysis to its own round-off, ≈ 1e-8 at the lowest mode).
+const DENSE_MODAL_DOF: usize = 780;
+const RITZ_FREQUENCY_MODES: usize = 60;
+
+impl Simulation {
+    /// Assemble, resolve the automatic options, and place the state at t = 0 with the
+    /// given initial inputs (torque [N·m], speed [rad/s]).
+    pub fn new(
+        spec: &RotorSpec,
+        options: SimulationOptions,
+        torque: f64,
+        speed: f64,
+    ) -> Result<Self, SetupError> {
+        validate(&options, torque, speed)?;
+        let model = RotorModel::new(spec)?;
+        let n = model.dof_count();
+        let unbalances = unbalances(spec, options.unbalance_model);
+        let dynamic = options.unbalance_model == UnbalanceModel::Dynamic;
+        let mut m0_dense = model.mass.clone();
+        if dynamic {
+            for u in &unbalances {
+                let cm = u.mass.constant_mass();
+                for (a, &local) in NODE_DOFS.iter().enumerate() {
+                    let d = global_dof(u.node, local);
+                    m0_dense[(d, d)] += cm[(a, a)];
+                }
+            }
+        }
+        // Rayleigh damping αM + βK has the sparsity of M and K: the layout needs no C yet.
+        let (perm, sizes) = solver_order(spec);
+        let mats = [
+            m0_dense.as_ref(),
+            model.damping.as_ref(),
+            model.gyroscopic.as_ref(),
+            model.stiffness.as_ref(),
+        ];
+        // The constant structure never couples the chains; if a specification did, fall
+        // back to one band per shaft in node-major order.
+        let (perm, layout) = match BlockBand::layout(&mats, &perm, &sizes) {
+            Some(l) => (perm, l),
+            None => {
+                let id: Vec<usize> = (0..n).collect();
+                let sizes: Vec<usize> = (0..spec.shafts.len())
+                    .map(|s| dof::NODE_DOF * (spec.shafts[s].elements.len() + 1))
+                    .collect();
+                let l = BlockBand::layout(&mats, &id, &sizes).ok_or(SetupError::Invalid {
+                    field: "model",
+                    value: 0.0,
+                    reason: "the constant matrices couple the two shafts",
+                })?;
+                (id, l)
+            }
+        };
+        let mut iperm = vec![0; n];
+        for (k, &m) in perm.iter().enumerate() {
+            iperm[m] = k;
+        }
+        let band = |a: &faer::Mat<f64>| BlockBand::from_dense(a.as_ref(), &perm, &layout);
+        let mesh_idx = model
+            .mesh
+            .as_ref()
+            .map_or([0; 12], |m| m.dofs.map(|d| iperm[d]));
+        let ecc_idx: Vec<[usize; 4]> = unbalances
+            .iter()
+            .map(|u| NODE_DOFS.map(|a| iperm[global_dof(u.node, a)]))
+            .collect();
+        let drive_dof = global_dof(spec.drive_node, dof::THETA_X);
+        let m0 = band(&m0_dense);
+        let k0 = band(&model.stiffness);
+        let g = band(&model.gyroscopic);
+        let frequencies = Frequencies::new(
+            &model,
+            &options,
+            speed,
+            (&m0_dense, &m0, &k0, &g),
+            &mesh_idx,
+            &iperm,
+        )?;
+        let mesh_freq = |omega: f64| {
+            model
+                .mesh
+                .as_ref()
+                .map_or(0.0, |m| m.z1 * omega.abs() / std::f64::consts::TAU)
+        };
+        let rayleigh = rayleigh_band(&options, &frequencies.rest, mesh_freq(speed))?;
+        let dt = if options.dt > 0.0 {
+            options.dt
+        } else {
+            // 1/20 of the mesh period at the start speed, floored at 1,000 rpm.
+            let f = mesh_freq(speed.abs().max(1000.0 * std::f64::consts::TAU / 60.0));
+            if f > 0.0 { 1.0 / (20.0 * f) } else { 1e-4 }
+        };
+        let c0_dense =
+            rayleigh.matrix(model.mass.as_ref(), model.stiffness.as_ref()) + &model.damping;
+        let c0 = band(&c0_dense);
+        let rank =
+            usize::from(model.mesh.is_some()) + if dynamic { 3 * unbalances.len() } else { 0 };
+        let path = match frequencies.basis {
+            Some((basis, g_r)) => {
+                let v: Vec<f64> = model
+                    .mesh
+                    .as_ref()
+                    .map_or(vec![], |m| m.v.iter().copied().collect());
+                Path::Reduced(Box::new(ReducedPath::new(
+                    basis,
+                    g_r,
+                    &k0,
+                    &c0,
+                    iperm[drive_dof],
+                    model.mesh.as_ref().map(|_| (&mesh_idx[..], &v[..])),
+                    &ecc_idx,
+                    dynamic,
+                )))
+            }
+            None => Path::Full(Box::new(FullPath::new(n, rank, unbalances.len()))),
+        };
+        let (full_n, modal_n) = match &path {
+            Path::Reduced(red) => (0, 3 * red.size()),
+            Path::Full(_) => (n, 0),
+        };
+        let mut sim = Simulation {
+            sys: System {
+                constant: Constant {
+                    perm,
+                    iperm,
+                    layout,
+                    m0,
+                    c0,
+                    g,
+                    k0,
+                    m0_dense,
+                    c0_dense,
+                    mesh_idx,
+                    ecc_idx,
+                    drive_dof,
+                },
+                model,
+                options,
+                unbalances,
+            },
+            dt,
+            rayleigh,
+            natural_frequencies: frequencies.at_speed,
+            path,
+            state: SimState {
+                time: 0.0,
+                q: vec![0.0; full_n],
+                qd: vec![0.0; full_n],
+                qdd: vec![0.0; full_n],
+                driver_angle: 0.0,
+                inputs: Inputs {
+                    torque,
+                    speed,
+                    torque_rate: 0.0,
+                    speed_rate: 0.0,
+                },
+                steps: 0,
+                last_step: 0.0,
+                modal: vec![0.0; modal_n],
+                gyro_speed: speed,
+            },
+            physical: OnceCell::new(),
+        };
+        sim.start(torque)?;
+        Ok(sim)
+    }
+
+    /// Static displacement (model order) under a drive torque with the mean mesh
+    /// stiffness, no unbalance: (K + k̄_n v vᵀ) q = F.
+    pub fn static_solution(&self, torque: f64) -> Result<Vec<f64>, AnalysisError> {
+        self.sys.static_solution(torque)
+    }
+
+    /// The initial state: static equilibrium under `torque` (or rest), then the
+    /// consistent acceleration.
+    fn start(&mut self, torque: f64) -> Result<(), SetupError> {
+        if self.sys.options.initial == InitialCondition::Static {
+            match &self.path {
+                Path::Full(_) => {
+                    let q = self.sys.static_solution(torque)?;
+                    self.state.q = permute(&q, &self.sys.constant.perm);
+                }
+                Path::Reduced(red) => {
+                    let eta = red.static_coordinates(torque)?;
+                    self.state.modal[..eta.len()].copy_from_slice(&eta);
+                }
+            }
+        }
+        self.physical.take();
+        let acc = self.consistent_acceleration()?;
+        match &self.path {
+            Path::Full(_) => self.state.qdd = permute(&acc, &self.sys.constant.perm),
+            Path::Reduced(red) => {
+                let r = red.size();
+                self.state.modal[2 * r..].copy_from_slice(&acc);
+            }
+        }
+        self.physical.take();
+        Ok(())
+    }
+
+    /// q̈(0) (η̈(0) with a reduction) from M q̈ = F − C q̇ − K q at the current state.
+    fn consistent_acceleration(&self) -> Result<Vec<f64>, AnalysisError> {
+        let st = &self.state;
+        match &self.path {
+            Path::Full(_) => {
+                let physical = self.state();
+                let sys = self
+                    .sys
+                    .dense_system(st.driver_angle, &st.inputs, &physical.q);
+                acceleration(sys, &physical.q, &physical.qd)
+            }
+            Path::Reduced(red) => {
+                let r = red.size();
+                let (eta, etad) = (&st.modal[..r], &st.modal[r..2 * r]);
+                let sys = red.system(&self.sys, st.driver_angle, &st.inputs, eta);
+                acceleration(sys, eta, etad)
+            }
+        }
+    }
+}
+
+/// The options and initial inputs a simulation can start from.
+fn validate(options: &SimulationOptions, torque: f64, speed: f64) -> Result<(), SetupError> {
+    options.newmark.validate()?;
+    for (field, v, rule) in [
+        ("input_torque", torque, Rule::Finite),
+        ("input_speed", speed, Rule::Finite),
+        ("solver.dt", options.dt, Rule::NonNegative),
+        ("damping.ratio", options.damping_ratio, Rule::NonNegative),
+        ("damping.f_i", options.damping_f_i, Rule::NonNegative),
+        ("damping.f_j", options.damping_f_j, Rule::NonNegative),
+        ("divergence_limit", options.divergence_limit, Rule::Positive),
+    ] {
+        rule.check(v).map_err(|reason| SetupError::Invalid {
+            field,
+            value: v,
+            reason,
+        })?;
+    }
+    Ok(())
+}
+
+/// The unbalances the unbalance model uses (none for [`UnbalanceModel::None`]).
+fn unbalances(spec: &RotorSpec, model: UnbalanceModel) -> Vec<Unbalance> {
+    if model == UnbalanceModel::None {
+        return vec![];
+    }
+    spec.unbalances
+        .iter()
+        .map(|u| Unbalance {
+            mass: EccentricMass {
+                mass: u.mass,
+                eccentricity: u.eccentricity,
+                phase: u.phase,
+            },
+            node: u.node,
+            ratio: spec.speed_ratio(spec.shaft_of_node(u.node).unwrap_or(0)),
+        })
+        .collect()
+}
+
+/// Natural frequencies of the coupled system (mean mesh) [Hz]: at rest for the Rayleigh
+/// band, and with the gyroscopic terms at the start speed (`modal.f*`); with a reduction
+/// those of the reduced system, whose basis is kept (no O(n³) analysis). Large full models
+/// take theirs from a Ritz basis as well: the dense gyroscopic analysis is O(n³), 3 s at
+/// 780 DOF, 24 s at 1,548.
+struct Frequencies {
+    /// The reduction basis and TᵀGT, with a reduction.
+    basis: Option<(ReductionBasis, Vec<f64>)>,
+    rest: Vec<f64>,
+    at_speed: Vec<f64>,
+}
+
+impl Frequencies {
+    fn new(
+        model: &RotorModel,
+        options: &SimulationOptions,
+        speed: f64,
+        (m0_dense, m0, k0, g): (&faer::Mat<f64>, &BlockBand, &BlockBand, &BlockBand),
+        mesh_idx: &[usize; 12],
+        iperm: &[usize],
+    ) -> Result<Self, AnalysisError> {
+        let n = model.dof_count();
+        let spec = &model.spec;
+        let ritz_modes = if options.reduction > 0 {
+            options.reduction
+        } else if n > DENSE_MODAL_DOF {
+            RITZ_FREQUENCY_MODES
+        } else {
+            0
+        };
+        if ritz_modes > 0 {
+            let v: Vec<f64> = model
+                .mesh
+                .as_ref()
+                .map_or(vec![], |m| m.v.iter().copied().collect());
+            let structure = Structure {
+                n,
+                m0,
+                k0,
+                mesh: model
+                    .mesh
+                    .as_ref()
+                    .map(|m| (&mesh_idx[..], &v[..], m.mean_normal_stiffness())),
+            };
+            let attach = attachment_dofs(spec, iperm);
+            let basis = reduction_basis(&structure, ritz_modes, &attach)?;
+            let g_r = reduced::project(g, &basis);
+            let (rest, at_speed) = reduced::frequencies(&basis, &g_r, speed)?;
+            let basis = (options.reduction > 0).then_some((basis, g_r));
+            Ok(Frequencies {
+                basis,
+                rest,
+                at_speed,
+            })
+        } else {
+            let k_coupled = &model.stiffness + model.mean_mesh_stiffness();
+            let modes = undamped_modes(m0_dense.as_ref(), k_coupled.as_ref())?;
+            let spin = |d: usize| {
+                let r = spec.speed_ratio(model.shaft_of_dof(d)) * speed.signum();
+                if r < 0.0 { -1.0 } else { 1.0 }
+            };
+            let gyro = &model.gyroscopic * faer::Scale(speed);
+            let at_speed =
+                complex_modes(m0_dense.as_ref(), k_coupled.as_ref(), gyro.as_ref(), spin)?
+                    .iter()
+                    .map(|m| m.frequency_hz)
+                    .collect();
+            Ok(Frequencies {
+                basis: None,
+                rest: modes.frequencies_hz(),
+                at_speed,
+            })
+        }
+    }
+}
+
+/// Rayleigh coefficients over the band (f_i, f_j): the options' values, or automatic — the
+/// first natural frequency at rest, and the mesh frequency `mesh_hz` at the start speed
+/// (20 f_i at standstill).
+fn rayleigh_band(
+    options: &SimulationOptions,
+    rest: &[f64],
+    mesh_hz: f64,
+) -> Result<Rayleigh, AnalysisError> {
+    let f_i = if options.damping_f_i > 0.0 {
+        options.damping_f_i
+    } else {
+        rest.first().copied().unwrap_or(1.0)
+    };
+    let f_j = if options.damping_f_j > 0.0 {
+        options.damping_f_j
+    } else if mesh_hz > 0.0 {
+        mesh_hz
+    } else {
+        20.0 * f_i
+    };
+    let two_pi = std::f64::consts::TAU;
+    Rayleigh::from_band(options.damping_ratio, two_pi * f_i, two_pi * f_j)
+}

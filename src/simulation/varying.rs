@@ -1,0 +1,125 @@
+//! The terms that turn with the gears, on a fixed basis: the mesh stiffness and damping
+//! k_n(t)·v vᵀ, c_n·v vᵀ (`gear/mesh.rs`) and the eccentric masses' M_u, C_u, K_u, F_u
+//! (`gear/eccentric_mass.rs`). With B = [v, (e_y, e_z, e_θx) per dynamic unbalance] the
+//! effective matrix of a step is M*(t) = M*0 + B S(t) Bᵀ, S = βΔt²·diag(k_n(t) + a1 c_n,
+//! 3 × 3 eccentric blocks): a rank ≤ 7 update of the constant factorization, the same for
+//! the full and the reduced paths (docs/model.md#fast-solver).
+
+use super::Inputs;
+use crate::dof::{self, global_dof};
+use crate::gear::eccentric_mass::{EccentricMass, UnbalanceModel};
+use crate::gear::mesh::GearMesh;
+
+/// An unbalance on a gear node.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Unbalance {
+    pub mass: EccentricMass,
+    /// 1-based node.
+    pub node: usize,
+    /// Spin of its shaft per unit driver speed.
+    pub ratio: f64,
+}
+
+impl Unbalance {
+    /// The torsion angle θx of the gear in the model-order state `q`, about which the
+    /// dynamic element is linearized (0 for the other models). The paper linearizes about
+    /// θx = 0; its slender shafts twist the driver ≈ 1.1 rad under the static tooth load,
+    /// far outside small angles, while a twist only turns the mass: linearizing about the
+    /// current twist keeps |F_u| = m e Θ̇² whatever the static deflection.
+    pub fn reference_twist(&self, model: UnbalanceModel, q: &[f64]) -> f64 {
+        if model == UnbalanceModel::Dynamic {
+            q[global_dof(self.node, dof::THETA_X)]
+        } else {
+            0.0
+        }
+    }
+
+    /// The eccentric mass with its phase advanced by the reference twist.
+    pub fn linearized(&self, twist: f64) -> EccentricMass {
+        EccentricMass {
+            phase: self.mass.phase + twist,
+            ..self.mass
+        }
+    }
+
+    /// Nominal rotation [rad], speed [rad/s] and acceleration [rad/s²] of the gear at the
+    /// driver angle `angle` and `inputs`.
+    pub fn nominal(&self, angle: f64, inputs: &Inputs) -> (f64, f64, f64) {
+        (
+            self.ratio * angle,
+            self.ratio * inputs.speed,
+            self.ratio * inputs.speed_rate,
+        )
+    }
+}
+
+/// What the time-varying terms of a step depend on besides the state.
+pub(super) struct VaryingContext<'a> {
+    pub mesh: Option<&'a GearMesh>,
+    pub unbalances: &'a [Unbalance],
+    pub model: UnbalanceModel,
+    pub paper_faithful: bool,
+    /// Driver angle [rad] and inputs at t_{n+1}.
+    pub angle: f64,
+    pub next: &'a Inputs,
+    /// βΔt², γΔt.
+    pub bdt2: f64,
+    pub gdt: f64,
+}
+
+/// The time-varying terms at t_{n+1}, shared by the full and the reduced fast paths: fills
+/// S (r × r, column-major; basis [v, (e_y, e_z, e_θx) per dynamic unbalance]) and, from
+/// `ecc_state[g]` = (θ̃x, ṽθx, θx now) of unbalance g, its load on (x, y, z, θx):
+/// F_u − ΔC ṽ − ΔK (q̃ − twist). Returns the mesh load k_n d̃ + c_n ḋ̃ for
+/// `mesh_pred` = (vᵀq̃, vᵀṽ), to be applied as −v·load.
+pub(super) fn varying_terms(
+    ctx: &VaryingContext<'_>,
+    mesh_pred: (f64, f64),
+    ecc_state: &[[f64; 3]],
+    r: usize,
+    s: &mut [f64],
+    ecc_loads: &mut [[f64; 4]],
+) -> f64 {
+    let (bdt2, gdt) = (ctx.bdt2, ctx.gdt);
+    s.iter_mut().for_each(|v| *v = 0.0);
+    let mut load = 0.0;
+    let mut col0 = 0;
+    if let Some(mesh) = ctx.mesh {
+        let kn = mesh.normal_stiffness(mesh.mesh_phase(ctx.angle));
+        s[0] = bdt2 * kn + gdt * mesh.damping;
+        load = kn * mesh_pred.0 + mesh.damping * mesh_pred.1;
+        col0 = 1;
+    }
+    let dynamic = ctx.model == UnbalanceModel::Dynamic;
+    for (g, ((u, st), out)) in ctx
+        .unbalances
+        .iter()
+        .zip(ecc_state)
+        .zip(ecc_loads.iter_mut())
+        .enumerate()
+    {
+        let (th, thd, thdd) = u.nominal(ctx.angle, ctx.next);
+        let twist = if dynamic { st[2] } else { 0.0 };
+        let lr = u
+            .linearized(twist)
+            .varying_low_rank(th, thd, thdd, ctx.paper_faithful);
+        if !dynamic {
+            *out = [0.0, lr.f[1], lr.f[2], 0.0];
+            continue;
+        }
+        // ΔC and ΔK live in the θx column only (their ThetaCross rows are zero).
+        let (qx, vx) = (st[0] - twist, st[1]);
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = lr.f[i] - lr.c.col[i] * vx - lr.k.col[i] * qx;
+        }
+        // S block on (y, z, θx): βΔt²·(a0 ΔM + a1 ΔC + ΔK) = ΔM + γΔt ΔC + βΔt² ΔK.
+        let e = lr.effective(1.0 / bdt2, gdt / bdt2).to_matrix();
+        let c0 = col0 + 3 * g;
+        for j in 0..3 {
+            for i in 0..3 {
+                s[(c0 + j) * r + c0 + i] = bdt2 * e[(1 + i, 1 + j)];
+            }
+        }
+    }
+    load
+}
