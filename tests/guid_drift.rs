@@ -4,7 +4,7 @@
 #![cfg(feature = "fmi")]
 
 use helical_gear_rotor::fmi::guid;
-use helical_gear_rotor::fmi::variables::{
+use helical_gear_rotor::rotor_fmu::variables::{
     Causality, GUID, MODEL_IDENTIFIER, VARIABLES, VarType, Variability, XML_GUID, variable_by_name,
 };
 
@@ -144,7 +144,7 @@ fn interface_of_model_md_is_declared() {
         assert_eq!(v.ty, VarType::Real, "{n}");
         assert_eq!(
             v.start,
-            helical_gear_rotor::fmi::variables::Start::Real(start),
+            helical_gear_rotor::rotor_fmu::variables::Start::Real(start),
             "{n}"
         );
     }
@@ -159,13 +159,13 @@ fn interface_of_model_md_is_declared() {
         let v = variable_by_name(n).unwrap_or_else(|| panic!("{n} missing"));
         assert_eq!(
             v.start,
-            helical_gear_rotor::fmi::variables::Start::Integer(start),
+            helical_gear_rotor::rotor_fmu::variables::Start::Integer(start),
             "{n}"
         );
     }
     assert_eq!(
         variable_by_name("model.config").map(|v| v.start),
-        Some(helical_gear_rotor::fmi::variables::Start::String(""))
+        Some(helical_gear_rotor::rotor_fmu::variables::Start::String(""))
     );
     assert_eq!(variable_by_name("input_speed").unwrap().unit, "rpm");
     assert!(

@@ -9,7 +9,7 @@
 //! The packager itself is `helical_gear_rotor::fmi::package`, shared with the DC motor FMU.
 
 use helical_gear_rotor::fmi::package::{PackageSpec, run};
-use helical_gear_rotor::fmi::variables::MODEL_INFO;
+use helical_gear_rotor::rotor_fmu::variables::MODEL_INFO;
 use std::path::Path;
 
 const DESCRIPTION: &str = r#"<p>Helical-gear rotor–bearing dynamics: two parallel shafts of 6-DOF Timoshenko beam elements

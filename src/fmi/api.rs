@@ -13,8 +13,11 @@
     non_upper_case_globals
 )]
 
-use super::boundary::{FmiError, FmiResult, c_str, guard, instance_call, out, slice, slice_mut};
-use super::instance::{Instance, StateBox};
+use super::boundary::{
+    self, c_str, guard, instance_call, new_instance, new_state, out, slice, slice_mut,
+};
+use super::error::{FmiError, FmiResult};
+use super::instance::Instance;
 use super::logging::Logger;
 use super::model::FmuModel;
 use super::state_machine::Fmi2Fn;
@@ -118,14 +121,13 @@ pub unsafe fn instantiate<M: FmuModel>(
                 }
             }
         };
-        let inst = Box::new(Instance::<M>::new(name, logger, resources));
-        Box::into_raw(inst) as fmi2Component
+        new_instance(Instance::<M>::new(name, logger, resources))
     })
 }
 
 pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
     // SAFETY: forwarded (FMI contract).
-    guard((), || unsafe { Instance::<M>::free(c) })
+    guard((), || unsafe { boundary::free_instance::<M>(c) })
 }
 
 pub unsafe fn set_debug_logging<M: FmuModel>(
@@ -259,10 +261,10 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
             let state = out(state, "FMUstate")?;
             let snapshot = inst.snapshot();
             if state.is_null() {
-                *state = Box::into_raw(StateBox::new(snapshot)) as fmi2FMUstate;
+                *state = new_state(snapshot);
             } else {
                 // The standard: a non-NULL *FMUstate was allocated before and is overwritten.
-                StateBox::from_ptr(*state)?.snapshot = snapshot;
+                *boundary::state(*state)? = snapshot;
             }
             OK
         })
@@ -272,8 +274,7 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
 pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     unsafe {
         instance_call::<M>(c, Fmi2Fn::SetFMUstate, |inst| {
-            let b = StateBox::from_ptr(state)?;
-            inst.restore(&b.snapshot)
+            inst.restore(boundary::state(state)?)
         })
     }
 }
@@ -291,7 +292,7 @@ pub unsafe fn free_fmu_state<M: FmuModel>(
             if state.is_null() {
                 return OK;
             }
-            StateBox::free(*state)?;
+            boundary::free_state(*state)?;
             *state = std::ptr::null_mut();
             OK
         })
@@ -305,9 +306,9 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
 ) -> fmi2Status {
     unsafe {
         instance_call::<M>(c, Fmi2Fn::SerializedFMUstateSize, |_| {
-            let b = StateBox::from_ptr(state)?;
+            let snapshot = boundary::state(state)?;
             let size = out(size, "size")?;
-            *size = b.snapshot.to_bytes().len();
+            *size = snapshot.to_bytes().len();
             OK
         })
     }
@@ -321,8 +322,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
 ) -> fmi2Status {
     unsafe {
         instance_call::<M>(c, Fmi2Fn::SerializeFMUstate, |_| {
-            let b = StateBox::from_ptr(state)?;
-            let bytes = b.snapshot.to_bytes();
+            let bytes = boundary::state(state)?.to_bytes();
             if size != bytes.len() {
                 return Err(FmiError::error(format!(
                     "size = {size} but the serialized FMU state has {} bytes (fmi2SerializedFMUstateSize)",
@@ -350,9 +350,9 @@ pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
                 FmiError::error(format!("the serialized FMU state is refused: {e}"))
             })?;
             if state.is_null() {
-                *state = Box::into_raw(StateBox::new(snapshot)) as fmi2FMUstate;
+                *state = new_state(snapshot);
             } else {
-                StateBox::from_ptr(*state)?.snapshot = snapshot;
+                *boundary::state(*state)? = snapshot;
             }
             OK
         })

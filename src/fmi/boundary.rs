@@ -1,47 +1,111 @@
-//! The one panic boundary, the one null-pointer check and the one place where an error
-//! becomes an `fmi2Status` plus a log line.
+//! Where C meets Rust, and the only module of the layer with raw pointers: the one panic
+//! boundary, the one state check, the pointer and string arguments turned into references
+//! (NULL refused with a message), and the opaque handles (`fmi2Component`,
+//! `fmi2FMUstate`) the master holds: boxed values marked by a magic word, so that a foreign
+//! or freed pointer is usually detected instead of used.
 
+use super::error::{FmiError, FmiResult};
 use super::instance::Instance;
 use super::model::FmuModel;
+use super::snapshot::Snapshot;
 use super::state_machine::{Fmi2Fn, Mode};
-use super::types::{fmi2Component, fmi2Status, fmi2String};
+use super::types::{fmi2Component, fmi2FMUstate, fmi2Status, fmi2String};
 use std::any::Any;
-use std::ffi::CStr;
+use std::ffi::{CStr, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-/// A failed call: the status to return, the message to log and, for failures that leave
-/// the instance unusable, the state it enters. Calls rejected before they changed
-/// anything (bad arguments, illegal sequence) leave the state as it was.
-#[derive(Debug)]
-pub struct FmiError {
-    pub status: fmi2Status,
-    pub message: String,
-    pub enter: Option<Mode>,
+/// Marks a live instance behind an `fmi2Component` ("2IROTORM").
+const INSTANCE_MAGIC: u64 = 0x4d52_4f54_4f52_4932;
+/// Marks a live FMU state behind an `fmi2FMUstate` ("MI2STATE").
+const STATE_MAGIC: u64 = 0x4554_4154_5332_494d;
+
+/// A value handed to the master as an opaque pointer. `magic` is the first field, so it
+/// sits at the pointer whatever `T` is.
+#[repr(C)]
+struct Handle<T> {
+    magic: u64,
+    value: T,
 }
 
-impl FmiError {
-    pub fn error(message: impl Into<String>) -> Self {
-        Self {
-            status: fmi2Status::fmi2Error,
-            message: message.into(),
-            enter: None,
-        }
+impl<T> Handle<T> {
+    fn into_raw(value: T, magic: u64) -> *mut c_void {
+        Box::into_raw(Box::new(Handle { magic, value })) as *mut c_void
     }
-    pub fn discard(message: impl Into<String>) -> Self {
-        Self {
-            status: fmi2Status::fmi2Discard,
-            message: message.into(),
-            enter: None,
+
+    /// # Safety
+    /// `p` must be NULL or a pointer from [`Handle::into_raw`] of this library.
+    unsafe fn from_raw<'a>(p: *mut c_void, magic: u64) -> Option<&'a mut T> {
+        if p.is_null() || (p as usize) % std::mem::align_of::<Handle<T>>() != 0 {
+            return None;
         }
+        // SAFETY: non-null, aligned; the caller guarantees it came from `into_raw`.
+        let h = unsafe { &mut *(p as *mut Handle<T>) };
+        (h.magic == magic).then_some(&mut h.value)
     }
-    /// The instance cannot continue: enter the FMI error state.
-    pub fn into_error_state(mut self) -> Self {
-        self.enter = Some(Mode::Error);
-        self
+
+    /// Frees a handle; clears the magic first, so a double free is usually detected.
+    ///
+    /// # Safety
+    /// As for `from_raw`; `p` must not be used afterwards.
+    unsafe fn free(p: *mut c_void, magic: u64) -> bool {
+        // SAFETY: forwarded.
+        if unsafe { Self::from_raw(p, magic) }.is_none() {
+            return false;
+        }
+        // SAFETY: a live handle of type T from `into_raw`.
+        let mut h = unsafe { Box::from_raw(p as *mut Handle<T>) };
+        h.magic = 0;
+        true
     }
 }
 
-pub type FmiResult = Result<fmi2Status, FmiError>;
+/// A new instance as an `fmi2Component`.
+pub fn new_instance<M: FmuModel>(instance: Instance<M>) -> fmi2Component {
+    Handle::into_raw(instance, INSTANCE_MAGIC)
+}
+
+/// Frees an instance (logging the call first); a foreign or freed pointer is ignored.
+///
+/// # Safety
+/// `c` must be NULL or a pointer from fmi2Instantiate of this library, not used afterwards.
+pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
+    // SAFETY: forwarded.
+    if let Some(inst) = unsafe { Handle::<Instance<M>>::from_raw(c, INSTANCE_MAGIC) } {
+        inst.log_call(Fmi2Fn::FreeInstance);
+        // SAFETY: checked live above.
+        unsafe { Handle::<Instance<M>>::free(c, INSTANCE_MAGIC) };
+    }
+}
+
+/// A new FMU state as an `fmi2FMUstate`.
+pub fn new_state(snapshot: Snapshot) -> fmi2FMUstate {
+    Handle::into_raw(snapshot, STATE_MAGIC)
+}
+
+/// The snapshot behind an `fmi2FMUstate`.
+///
+/// # Safety
+/// `p` must be NULL or a pointer from [`new_state`] not yet freed.
+pub unsafe fn state<'a>(p: fmi2FMUstate) -> Result<&'a mut Snapshot, FmiError> {
+    if p.is_null() {
+        return Err(FmiError::error("argument FMUstate must not be NULL"));
+    }
+    // SAFETY: forwarded.
+    unsafe { Handle::<Snapshot>::from_raw(p, STATE_MAGIC) }
+        .ok_or_else(|| FmiError::error("FMUstate is not an FMU state of this FMU"))
+}
+
+/// Frees an FMU state.
+///
+/// # Safety
+/// As for [`state`]; `p` must not be used afterwards.
+pub unsafe fn free_state(p: fmi2FMUstate) -> Result<(), FmiError> {
+    // SAFETY: forwarded; `state` checks it first.
+    unsafe { state(p) }?;
+    // SAFETY: checked live above.
+    unsafe { Handle::<Snapshot>::free(p, STATE_MAGIC) };
+    Ok(())
+}
 
 /// Text of a panic payload.
 pub fn panic_message(payload: &(dyn Any + Send)) -> String {
@@ -71,7 +135,7 @@ pub unsafe fn instance_call<M: FmuModel>(
     body: impl FnOnce(&mut Instance<M>) -> FmiResult,
 ) -> fmi2Status {
     // SAFETY: forwarded from the caller.
-    let Some(inst) = (unsafe { Instance::<M>::from_component(c) }) else {
+    let Some(inst) = (unsafe { Handle::<Instance<M>>::from_raw(c, INSTANCE_MAGIC) }) else {
         return fmi2Status::fmi2Error;
     };
     guard(fmi2Status::fmi2Error, || {

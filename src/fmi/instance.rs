@@ -1,30 +1,25 @@
 //! One FMU instance: all of its state (no globals, no thread-locals) and the logic of
-//! every FMI function in safe Rust. `api.rs` turns C arguments into the slices used here.
+//! every FMI function, in safe Rust. `api.rs` turns C arguments into the slices used here;
+//! the handle the master holds is `boundary.rs`'s.
 
-use super::boundary::{FmiError, FmiResult};
+use super::error::{FmiError, FmiResult};
 use super::logging::{LOG_CALLS, LOG_EVENTS, Logger};
 use super::model::{BuildEnv, FmuModel, Input, Inputs, ParameterValues, Value};
 use super::snapshot::Snapshot;
 use super::state_machine::{Fmi2Fn, Mode};
-use super::types::{fmi2Component, fmi2Status};
+use super::types::fmi2Status;
 use super::variables::{Causality, ModelInfo, VarType, Variability, VariableInfo};
 use std::ffi::CString;
 use std::path::PathBuf;
 
 const OK: FmiResult = Ok(fmi2Status::fmi2OK);
 
-/// Marks a live instance behind an `fmi2Component`.
-const INSTANCE_MAGIC: u64 = 0x4d52_4f54_4f52_4932; // "2IROTORM"
-
 /// Relative-plus-absolute time tolerance for communication points: 1e-9·max(1, |t|).
 pub fn same_time(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
 }
 
-#[repr(C)]
 pub struct Instance<M: FmuModel> {
-    /// First field, checked by `from_component`.
-    magic: u64,
     logger: Logger,
     name: String,
     mode: Mode,
@@ -52,51 +47,6 @@ pub struct Instance<M: FmuModel> {
     /// Strings returned by fmi2GetString, valid until the next fmi2GetString.
     strings: Vec<CString>,
     last_step_failed: bool,
-}
-
-/// Heap box behind an `fmi2FMUstate` pointer.
-#[repr(C)]
-pub struct StateBox {
-    magic: u64,
-    pub snapshot: Snapshot,
-}
-const STATE_MAGIC: u64 = 0x4554_4154_5332_494d; // "MI2STATE"
-
-impl StateBox {
-    pub fn new(snapshot: Snapshot) -> Box<Self> {
-        Box::new(Self {
-            magic: STATE_MAGIC,
-            snapshot,
-        })
-    }
-    /// # Safety
-    /// `p` must be NULL or a pointer from `Box::into_raw(StateBox::new(..))` not yet freed.
-    pub unsafe fn from_ptr<'a>(p: *mut std::ffi::c_void) -> Result<&'a mut StateBox, FmiError> {
-        if p.is_null() {
-            return Err(FmiError::error("argument FMUstate must not be NULL"));
-        }
-        if (p as usize) % std::mem::align_of::<StateBox>() != 0 {
-            return Err(FmiError::error("FMUstate is not an FMU state of this FMU"));
-        }
-        // SAFETY: non-null, aligned; the caller guarantees it came from this library.
-        let b = unsafe { &mut *(p as *mut StateBox) };
-        if b.magic != STATE_MAGIC {
-            return Err(FmiError::error("FMUstate is not an FMU state of this FMU"));
-        }
-        Ok(b)
-    }
-    /// Frees a box (clears the magic first, so a double free is usually detected).
-    ///
-    /// # Safety
-    /// As for `from_ptr`; `p` must not be used afterwards.
-    pub unsafe fn free(p: *mut std::ffi::c_void) -> Result<(), FmiError> {
-        // SAFETY: forwarded.
-        let b = unsafe { Self::from_ptr(p) }?;
-        b.magic = 0;
-        // SAFETY: checked to be a live StateBox from Box::into_raw.
-        drop(unsafe { Box::from_raw(p as *mut StateBox) });
-        Ok(())
-    }
 }
 
 fn initial_inputs(values: &ParameterValues) -> Vec<Input> {
@@ -147,7 +97,6 @@ impl<M: FmuModel> Instance<M> {
     pub fn new(name: String, logger: Logger, resources: Option<PathBuf>) -> Self {
         let values = ParameterValues::from_start_values(M::INFO);
         Self {
-            magic: INSTANCE_MAGIC,
             logger,
             name,
             mode: Mode::Instantiated,
@@ -166,31 +115,6 @@ impl<M: FmuModel> Instance<M> {
             real_buf: Vec::new(),
             strings: Vec::new(),
             last_step_failed: false,
-        }
-    }
-
-    /// # Safety
-    /// `c` must be NULL or a live pointer from fmi2Instantiate of this library.
-    pub unsafe fn from_component<'a>(c: fmi2Component) -> Option<&'a mut Self> {
-        if c.is_null() || (c as usize) % std::mem::align_of::<Self>() != 0 {
-            return None;
-        }
-        // SAFETY: non-null, aligned; the caller guarantees it came from fmi2Instantiate.
-        let inst = unsafe { &mut *(c as *mut Self) };
-        (inst.magic == INSTANCE_MAGIC).then_some(inst)
-    }
-
-    /// Frees an instance (clears the magic first, so a double free is usually detected).
-    ///
-    /// # Safety
-    /// As for `from_component`; `c` must not be used afterwards.
-    pub unsafe fn free(c: fmi2Component) {
-        // SAFETY: forwarded.
-        if let Some(inst) = unsafe { Self::from_component(c) } {
-            inst.log_call(Fmi2Fn::FreeInstance);
-            inst.magic = 0;
-            // SAFETY: a live instance from Box::into_raw in fmi2Instantiate.
-            drop(unsafe { Box::from_raw(c as *mut Self) });
         }
     }
 

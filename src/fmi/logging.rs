@@ -2,6 +2,7 @@
 //! the single vararg, so no user text is ever interpreted as a format string.
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use super::variables::ModelInfo;
 use std::ffi::CString;
 
 /// Log categories this layer writes to; each must be declared in `<LogCategories>`
@@ -123,26 +124,25 @@ impl Logger {
     }
 }
 
+/// The categories this layer writes to that `info` does not declare (none for a valid
+/// FMU; each FMU's tests check its own modelDescription with it).
+pub fn undeclared_categories(info: &ModelInfo) -> Vec<&'static str> {
+    [
+        LOG_EVENTS,
+        LOG_WARNING,
+        LOG_DISCARD,
+        LOG_ERROR,
+        LOG_FATAL,
+        LOG_CALLS,
+    ]
+    .into_iter()
+    .filter(|c| !info.log_categories.contains(c))
+    .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn every_category_the_layer_uses_is_declared() {
-        for c in [
-            LOG_EVENTS,
-            LOG_WARNING,
-            LOG_DISCARD,
-            LOG_ERROR,
-            LOG_FATAL,
-            LOG_CALLS,
-        ] {
-            assert!(
-                crate::fmi::variables::LOG_CATEGORIES.contains(&c),
-                "modelDescription.xml must declare <Category name=\"{c}\"/>"
-            );
-        }
-    }
 
     #[test]
     fn debug_logging_categories() {
@@ -151,7 +151,7 @@ mod tests {
             std::ptr::null_mut(),
             "x",
             false,
-            crate::fmi::variables::LOG_CATEGORIES,
+            crate::fmi::tests::TEST_INFO.log_categories,
         );
         assert!(l.is_enabled(LOG_ERROR));
         assert!(!l.is_enabled(LOG_EVENTS));

@@ -19,6 +19,8 @@
 
 pub mod api;
 pub mod boundary;
+pub mod bytes;
+pub mod error;
 pub mod exports;
 pub mod guid;
 pub mod instance;

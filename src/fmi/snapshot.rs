@@ -21,6 +21,7 @@
 //! Hand-written rather than bincode/postcard: the layout is a dozen fields, the format
 //! must stay readable across crate upgrades, and the checksum and GUID check are ours.
 
+use super::bytes::{Reader, Writer};
 use super::model::{Input, ParameterValues, Value};
 use super::state_machine::Mode;
 use super::variables::ModelInfo;
@@ -45,7 +46,7 @@ pub struct Snapshot {
     pub model: Option<(ParameterValues, Vec<u8>)>,
 }
 
-fn write_values(p: &mut Writer, values: &ParameterValues) {
+fn write_values(p: &mut Writer<'_>, values: &ParameterValues) {
     let values: Vec<_> = values.iter().collect();
     p.u32(values.len() as u32);
     for (info, v) in values {
@@ -80,9 +81,7 @@ fn read_values(p: &mut Reader<'_>, info: &'static ModelInfo) -> Result<Parameter
         let tag = p.u8("value tag")?;
         let v = match tag {
             0 => Value::Real(p.f64("Real value")?),
-            1 => Value::Integer(i32::from_le_bytes(
-                p.take(4, "Integer value")?.try_into().unwrap(),
-            )),
+            1 => Value::Integer(p.i32("Integer value")?),
             2 => Value::Boolean(p.u8("Boolean value")? != 0),
             3 => {
                 let len = p.u32("String length")? as usize;
@@ -118,81 +117,11 @@ pub fn fnv1a_64(bytes: &[u8]) -> u64 {
     h
 }
 
-struct Writer(Vec<u8>);
-impl Writer {
-    fn u8(&mut self, v: u8) {
-        self.0.push(v);
-    }
-    fn u32(&mut self, v: u32) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    fn u64(&mut self, v: u64) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    fn f64(&mut self, v: f64) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    fn opt_f64(&mut self, v: Option<f64>) {
-        self.u8(v.is_some().into());
-        self.f64(v.unwrap_or(0.0));
-    }
-    fn bytes(&mut self, b: &[u8]) {
-        self.0.extend_from_slice(b);
-    }
-}
-
-struct Reader<'a> {
-    b: &'a [u8],
-    pos: usize,
-}
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
-        let end = self
-            .pos
-            .checked_add(n)
-            .filter(|&e| e <= self.b.len())
-            .ok_or_else(|| {
-                format!(
-                    "truncated: {what} needs {n} bytes at offset {} but only {} remain",
-                    self.pos,
-                    self.b.len().saturating_sub(self.pos)
-                )
-            })?;
-        let s = &self.b[self.pos..end];
-        self.pos = end;
-        Ok(s)
-    }
-    fn u8(&mut self, what: &str) -> Result<u8, String> {
-        Ok(self.take(1, what)?[0])
-    }
-    fn u32(&mut self, what: &str) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.take(4, what)?.try_into().unwrap()))
-    }
-    fn u64(&mut self, what: &str) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.take(8, what)?.try_into().unwrap()))
-    }
-    fn f64(&mut self, what: &str) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(self.take(8, what)?.try_into().unwrap()))
-    }
-    fn opt_f64(&mut self, what: &str) -> Result<Option<f64>, String> {
-        let flag = self.u8(what)?;
-        let v = self.f64(what)?;
-        match flag {
-            0 => Ok(None),
-            1 => Ok(Some(v)),
-            f => Err(format!("{what}: bad flag {f}")),
-        }
-    }
-    fn len(&mut self, what: &str) -> Result<usize, String> {
-        let n = self.u64(what)?;
-        usize::try_from(n).map_err(|_| format!("{what}: length {n} too large"))
-    }
-}
-
 impl Snapshot {
     /// The serialized bytes (see the module docs).
     pub fn to_bytes(&self) -> Vec<u8> {
-        let mut p = Writer(Vec::new());
+        let mut payload = Vec::new();
+        let mut p = Writer(&mut payload);
         p.u8(self.mode.to_u8());
         p.f64(self.time);
         p.f64(self.last_successful_time);
@@ -215,8 +144,8 @@ impl Snapshot {
                 p.bytes(m);
             }
         }
-        let payload = p.0;
-        let mut w = Writer(Vec::with_capacity(payload.len() + 64));
+        let mut out = Vec::with_capacity(payload.len() + 64);
+        let mut w = Writer(&mut out);
         w.bytes(MAGIC);
         w.u32(FORMAT_VERSION);
         let guid = self.values.info().guid;
@@ -224,16 +153,16 @@ impl Snapshot {
         w.bytes(guid.as_bytes());
         w.u64(payload.len() as u64);
         w.bytes(&payload);
-        let sum = fnv1a_64(&w.0);
+        let sum = fnv1a_64(w.0);
         w.u64(sum);
-        w.0
+        out
     }
 
     /// Parses and checks serialized bytes: magic, version, GUID, lengths, checksum and
     /// every field, against the FMU described by `info`. Never panics on bad input.
     pub fn from_bytes(b: &[u8], info: &'static ModelInfo) -> Result<Snapshot, String> {
         let own = info.guid;
-        let mut r = Reader { b, pos: 0 };
+        let mut r = Reader::new(b);
         if r.take(8, "magic")? != MAGIC {
             return Err("not an FMU state of this FMU (bad magic bytes)".into());
         }
@@ -253,19 +182,19 @@ impl Snapshot {
         }
         let plen = r.len("payload length")?;
         let payload = r.take(plen, "payload")?;
-        let body_end = r.pos;
+        let body_end = r.position();
         let sum = r.u64("checksum")?;
-        if r.pos != b.len() {
+        if r.remaining() != 0 {
             return Err(format!(
                 "{} trailing bytes after the checksum",
-                b.len() - r.pos
+                r.remaining()
             ));
         }
         if fnv1a_64(&b[..body_end]) != sum {
             return Err("checksum mismatch: the bytes were corrupted".into());
         }
 
-        let mut p = Reader { b: payload, pos: 0 };
+        let mut p = Reader::new(payload);
         let mode_byte = p.u8("mode")?;
         let mode = Mode::from_u8(mode_byte).ok_or_else(|| format!("bad mode byte {mode_byte}"))?;
         let time = p.f64("time")?;
@@ -296,8 +225,8 @@ impl Snapshot {
             }
             f => return Err(format!("bad model flag {f}")),
         };
-        if p.pos != payload.len() {
-            return Err(format!("{} unread payload bytes", payload.len() - p.pos));
+        if p.remaining() != 0 {
+            return Err(format!("{} unread payload bytes", p.remaining()));
         }
         Ok(Snapshot {
             mode,
@@ -316,11 +245,12 @@ impl Snapshot {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::variables::{MODEL_INFO, VARIABLES};
+    use crate::fmi::tests::TEST_INFO as MODEL_INFO;
 
     fn sample() -> Snapshot {
         let mut values = ParameterValues::from_start_values(&MODEL_INFO);
-        if let Some(v) = VARIABLES
+        if let Some(v) = MODEL_INFO
+            .variables
             .iter()
             .find(|v| v.ty == crate::fmi::variables::VarType::String && v.is_known())
         {

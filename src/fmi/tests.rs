@@ -3,31 +3,131 @@
 //! by `tests/fmi_abi.rs`.
 
 use super::api;
+use super::logging::{LOG_CALLS, LOG_DISCARD, LOG_ERROR, LOG_EVENTS, LOG_FATAL, LOG_WARNING};
 use super::model::*;
 use super::types::*;
 use super::variables::*;
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::sync::Mutex;
 
-/// A scalar integrator: x' = input_torque. Fails a step when the torque exceeds 1000 at
-/// the end of the step (after having modified its state), panics at torque 666.
+// The layer's test FMU: an input, three parameters (Real with a minimum, Integer, String)
+// and an output.
+const VR_U: u32 = 1;
+const VR_K: u32 = 2;
+const VR_N: u32 = 3;
+const VR_FILE: u32 = 4;
+const VR_X: u32 = 5;
+
+const fn var(
+    vr: u32,
+    name: &'static str,
+    ty: VarType,
+    causality: Causality,
+    start: Start,
+    min: Option<f64>,
+) -> VariableInfo {
+    VariableInfo {
+        vr,
+        name,
+        ty,
+        causality,
+        variability: match causality {
+            Causality::Parameter => Variability::Fixed,
+            _ => Variability::Continuous,
+        },
+        start,
+        min,
+        max: None,
+        unit: "",
+        description: "",
+    }
+}
+
+static TEST_VARIABLES: [VariableInfo; 5] = [
+    var(
+        VR_U,
+        "u",
+        VarType::Real,
+        Causality::Input,
+        Start::Real(126.0),
+        None,
+    ),
+    var(
+        VR_K,
+        "k",
+        VarType::Real,
+        Causality::Parameter,
+        Start::Real(1.0),
+        Some(0.0),
+    ),
+    var(
+        VR_N,
+        "n",
+        VarType::Integer,
+        Causality::Parameter,
+        Start::Integer(8),
+        None,
+    ),
+    var(
+        VR_FILE,
+        "file",
+        VarType::String,
+        Causality::Parameter,
+        Start::String(""),
+        None,
+    ),
+    var(
+        VR_X,
+        "x",
+        VarType::Real,
+        Causality::Output,
+        Start::None,
+        None,
+    ),
+];
+
+fn test_variable_index(vr: u32) -> Option<usize> {
+    TEST_VARIABLES.iter().position(|v| v.vr == vr)
+}
+
+/// The test FMU's table.
+pub(crate) static TEST_INFO: ModelInfo = ModelInfo {
+    model_identifier: "LayerTest",
+    model_name: "LayerTest",
+    guid: "{00000000-0000-0000-0000-000000000001}",
+    xml_guid: "{00000000-0000-0000-0000-000000000001}",
+    max_output_derivative_order: 1,
+    log_categories: &[
+        LOG_EVENTS,
+        LOG_WARNING,
+        LOG_DISCARD,
+        LOG_ERROR,
+        LOG_FATAL,
+        LOG_CALLS,
+    ],
+    variables: &TEST_VARIABLES,
+    variable_index: test_variable_index,
+};
+
+/// A scalar integrator: x' = u. Fails a step when u exceeds 1000 at the end of the step
+/// (after having modified its state), panics at u = 666; refuses to build with k ≤ 0.
 struct Ramp {
     x: f64,
 }
 
 impl FmuModel for Ramp {
-    const INFO: &'static ModelInfo = &MODEL_INFO;
+    const INFO: &'static ModelInfo = &TEST_INFO;
     fn build(p: &ParameterValues, _env: &BuildEnv<'_>) -> Result<Self, String> {
-        let m = p.real(VR_GEAR1_MASS);
-        if m <= 0.0 {
-            return Err(format!("gear1.mass = {m} must be > 0"));
+        let k = p.real(VR_K);
+        if k <= 0.0 {
+            return Err(format!("k = {k} must be > 0"));
         }
         Ok(Ramp { x: 0.0 })
     }
     fn do_step(&mut self, t: f64, h: f64, inputs: &Inputs<'_>) -> Result<(), StepFailure> {
-        let end = inputs.at(VR_INPUT_TORQUE, t + h);
+        let end = inputs.at(VR_U, t + h);
         // exact integral of the linear ramp
-        self.x += 0.5 * (inputs.value(VR_INPUT_TORQUE) + end) * h;
+        self.x += 0.5 * (inputs.value(VR_U) + end) * h;
         if end == 666.0 {
             panic!("deliberate test panic");
         }
@@ -40,7 +140,7 @@ impl FmuModel for Ramp {
         Ok(())
     }
     fn real(&mut self, vr: u32) -> f64 {
-        if vr == VR_GEAR1_X { self.x } else { 1.0 }
+        if vr == VR_X { self.x } else { 1.0 }
     }
     fn real_derivative(&mut self, _vr: u32, _order: i32) -> Option<f64> {
         None
@@ -110,7 +210,7 @@ fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
 
 fn new_instance(sink: &Sink) -> fmi2Component {
     let cbs = callbacks(sink);
-    let guid = CString::new(GUID).unwrap();
+    let guid = CString::new(TEST_INFO.guid).unwrap();
     let c = unsafe {
         api::instantiate::<Ramp>(
             c"t".as_ptr(),
@@ -143,14 +243,14 @@ fn init(c: fmi2Component) {
 fn x(c: fmi2Component) -> f64 {
     let mut v = [f64::NAN];
     assert_eq!(
-        unsafe { api::get_real::<Ramp>(c, &VR_GEAR1_X, 1, v.as_mut_ptr()) },
+        unsafe { api::get_real::<Ramp>(c, &VR_X, 1, v.as_mut_ptr()) },
         fmi2Status::fmi2OK
     );
     v[0]
 }
 
 fn set_torque(c: fmi2Component, t: f64) -> fmi2Status {
-    unsafe { api::set_real::<Ramp>(c, &VR_INPUT_TORQUE, 1, &t) }
+    unsafe { api::set_real::<Ramp>(c, &VR_U, 1, &t) }
 }
 
 #[test]
@@ -168,7 +268,7 @@ fn failed_step_is_discarded_and_rolled_back() {
             fmi2Status::fmi2OK
         );
         // ramp 10 -> 2010 over the step: fails at the end, after changing the state
-        let (vr, order, slope) = (VR_INPUT_TORQUE, 1, 2000.0);
+        let (vr, order, slope) = (VR_U, 1, 2000.0);
         assert_eq!(
             api::set_real_input_derivatives::<Ramp>(c, &vr, 1, &order, &slope),
             fmi2Status::fmi2OK
@@ -225,11 +325,7 @@ fn panic_becomes_error_state_and_reset_recovers() {
         init(c);
         assert_eq!(x(c), 0.0);
         assert_eq!(api::do_step::<Ramp>(c, 0.0, 1.0, 1), fmi2Status::fmi2OK);
-        assert_eq!(
-            x(c),
-            126.0,
-            "reset restored the start value of input_torque"
-        );
+        assert_eq!(x(c), 126.0, "reset restored the start value of u");
         api::free_instance::<Ramp>(c);
     }
     let log = sink.0.lock().unwrap();
@@ -248,15 +344,12 @@ fn build_error_names_the_parameter_and_keeps_initialization_mode() {
     unsafe {
         let m = -1.0;
         assert_eq!(
-            api::set_real::<Ramp>(c, &VR_GEAR1_ID, 1, &m),
+            api::set_real::<Ramp>(c, &VR_K, 1, &m),
             fmi2Status::fmi2Error,
             "below min=\"0\""
         );
         let m = 0.0;
-        assert_eq!(
-            api::set_real::<Ramp>(c, &VR_GEAR1_MASS, 1, &m),
-            fmi2Status::fmi2OK
-        );
+        assert_eq!(api::set_real::<Ramp>(c, &VR_K, 1, &m), fmi2Status::fmi2OK);
         assert_eq!(
             api::enter_initialization_mode::<Ramp>(c),
             fmi2Status::fmi2OK
@@ -266,30 +359,24 @@ fn build_error_names_the_parameter_and_keeps_initialization_mode() {
             fmi2Status::fmi2Error
         );
         let m = 2.0;
-        assert_eq!(
-            api::set_real::<Ramp>(c, &VR_GEAR1_MASS, 1, &m),
-            fmi2Status::fmi2OK
-        );
+        assert_eq!(api::set_real::<Ramp>(c, &VR_K, 1, &m), fmi2Status::fmi2OK);
         assert_eq!(api::exit_initialization_mode::<Ramp>(c), fmi2Status::fmi2OK);
         api::free_instance::<Ramp>(c);
     }
     let log = sink.0.lock().unwrap();
+    assert!(log.iter().any(|(_, _, m)| m.contains("k = 0 must be > 0")));
     assert!(
         log.iter()
-            .any(|(_, _, m)| m.contains("gear1.mass = 0 must be > 0"))
-    );
-    assert!(
-        log.iter()
-            .any(|(_, _, m)| m.contains("gear1.Id (vr") && m.contains("outside [0, inf]"))
+            .any(|(_, _, m)| m.contains("k (vr") && m.contains("outside [0, inf]"))
     );
 }
 
 #[test]
 fn parameter_values_start_from_the_model_description() {
-    let p = ParameterValues::from_start_values(&MODEL_INFO);
-    assert_eq!(p.real(VR_INPUT_TORQUE), 126.0);
-    assert_eq!(p.real(VR_INPUT_SPEED), 10000.0);
-    assert_eq!(p.integer(VR_SHAFT_ELEMENTS), 8);
-    assert_eq!(p.string(VR_MODEL_CONFIG), "");
-    assert!(p.get(VR_GEAR1_X).is_none(), "outputs are not knowns");
+    let p = ParameterValues::from_start_values(&TEST_INFO);
+    assert_eq!(p.real(VR_U), 126.0);
+    assert_eq!(p.real(VR_K), 1.0);
+    assert_eq!(p.integer(VR_N), 8);
+    assert_eq!(p.string(VR_FILE), "");
+    assert!(p.get(VR_X).is_none(), "outputs are not knowns");
 }

@@ -6,8 +6,8 @@
 
 use helical_gear_rotor::fmi::snapshot::{FORMAT_VERSION, MAGIC, fnv1a_64};
 use helical_gear_rotor::fmi::types::*;
-use helical_gear_rotor::fmi::variables::GUID;
 use helical_gear_rotor::rotor_fmu::fmi2_exports::*;
+use helical_gear_rotor::rotor_fmu::variables::GUID;
 use helical_gear_rotor::simulation::{Simulation, SimulationOptions};
 use std::ffi::{CString, c_char, c_void};
 
@@ -73,7 +73,7 @@ pub fn instance(init: bool) -> fmi2Component {
         );
         assert!(!c.is_null());
         if init {
-            let vr = helical_gear_rotor::fmi::variables::VR_SHAFT_ELEMENTS;
+            let vr = helical_gear_rotor::rotor_fmu::variables::VR_SHAFT_ELEMENTS;
             assert_eq!(fmi2SetInteger(c, &vr, 1, &2), fmi2Status::fmi2OK);
             assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
             assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);
@@ -167,7 +167,7 @@ pub fn deserialize_state(data: &[u8]) -> u8 {
                 depth = 2;
                 let mut t = 0.0;
                 let _ = fmi2GetRealStatus(d, fmi2LastSuccessfulTime, &mut t);
-                let vr = helical_gear_rotor::fmi::variables::VR_GEAR1_Y;
+                let vr = helical_gear_rotor::rotor_fmu::variables::VR_GEAR1_Y;
                 let mut y = 0.0;
                 if fmi2GetReal(d, &vr, 1, &mut y) == fmi2Status::fmi2OK {
                     assert!(y.is_finite());

@@ -8,7 +8,7 @@
 mod abi_support;
 pub use abi_support::*;
 pub use helical_gear_rotor::fmi::types::*;
-pub use helical_gear_rotor::fmi::variables::*;
+pub use helical_gear_rotor::rotor_fmu::variables::*;
 pub use std::ffi::{CStr, CString, c_char, c_void};
 pub use std::sync::{Arc, Mutex, OnceLock};
 

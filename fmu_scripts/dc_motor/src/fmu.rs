@@ -5,6 +5,7 @@
 use crate::dc_motor::{DcMotor, Drive, MotorParams, MotorState, RPM};
 use crate::variables::*;
 use helical_gear_rotor::checks::Rule;
+use helical_gear_rotor::fmi::bytes::{Reader, Writer};
 use helical_gear_rotor::fmi::{BuildEnv, FmuModel, Inputs, ParameterValues, StepFailure};
 
 /// The motor FMU's model.
@@ -89,27 +90,23 @@ impl FmuModel for DcMotorFmu {
         None
     }
 
+    /// Current, speed, controller integral and set-point, f64 each (the layer's codec).
     fn save_state(&self, out: &mut Vec<u8>) {
         let s = self.motor.state;
-        for x in [s.current, s.omega, s.integral, self.setpoint] {
-            out.extend_from_slice(&x.to_le_bytes());
-        }
+        Writer(out).f64s(&[s.current, s.omega, s.integral, self.setpoint]);
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        if bytes.len() != 32 {
-            return Err(format!(
-                "motor state: 32 bytes expected, got {}",
-                bytes.len()
-            ));
-        }
-        let x = |k: usize| f64::from_le_bytes(bytes[8 * k..8 * k + 8].try_into().unwrap());
-        self.motor.state = MotorState {
-            current: x(0),
-            omega: x(1),
-            integral: x(2),
+        let mut r = Reader::new(bytes);
+        let state = MotorState {
+            current: r.f64("motor current")?,
+            omega: r.f64("motor speed")?,
+            integral: r.f64("controller integral")?,
         };
-        self.setpoint = x(3);
+        let setpoint = r.f64("speed set-point")?;
+        r.finish("motor state")?;
+        self.motor.state = state;
+        self.setpoint = setpoint;
         Ok(())
     }
 }
@@ -123,6 +120,15 @@ mod tests {
         assert_eq!(
             MODEL_INFO.xml_guid, MODEL_INFO.guid,
             "fmu_scripts/dc_motor/modelDescription/modelDescription.xml: stale guid; run `bash fmu_scripts/build_motor_fmu.sh --update-guid`"
+        );
+    }
+
+    #[test]
+    fn every_category_the_layer_uses_is_declared() {
+        let missing = helical_gear_rotor::fmi::logging::undeclared_categories(&MODEL_INFO);
+        assert!(
+            missing.is_empty(),
+            "modelDescription.xml must declare {missing:?}"
         );
     }
 

@@ -156,7 +156,7 @@ fn fmu_state_round_trips_continue_bit_identically() {
 
 #[test]
 fn the_rotor_guid_is_refused() {
-    let rotor = helical_gear_rotor::fmi::variables::GUID;
+    let rotor = helical_gear_rotor::rotor_fmu::variables::GUID;
     assert_ne!(rotor, GUID);
     assert!(instantiate(rotor).is_null());
 }
