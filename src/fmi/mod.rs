@@ -25,6 +25,7 @@ pub mod exports;
 pub mod guid;
 pub mod instance;
 pub mod logging;
+pub mod master;
 pub mod model;
 pub mod package;
 pub mod snapshot;

@@ -4,11 +4,11 @@
 
 use super::api;
 use super::logging::{LOG_CALLS, LOG_DISCARD, LOG_ERROR, LOG_EVENTS, LOG_FATAL, LOG_WARNING};
+use super::master::LogSink as Sink;
 use super::model::*;
 use super::types::*;
 use super::variables::*;
-use std::ffi::{CStr, CString, c_char, c_void};
-use std::sync::Mutex;
+use std::ffi::CString;
 
 // The layer's test FMU: an input, three parameters (Real with a minimum, Integer, String)
 // and an output.
@@ -154,58 +154,8 @@ impl FmuModel for Ramp {
     }
 }
 
-struct Sink(Mutex<Vec<(fmi2Status, String, String)>>);
-
-/// Non-variadic stand-in for the variadic logger: the layer always passes exactly one
-/// vararg (a string), which the x86-64 and AArch64 Linux ABIs pass like a fixed argument.
-unsafe extern "C" fn sink_logger(
-    env: fmi2ComponentEnvironment,
-    _name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    message: *const c_char,
-) {
-    unsafe {
-        assert_eq!(CStr::from_ptr(format).to_str().unwrap(), "%s");
-        let sink = &*(env as *const Sink);
-        sink.0.lock().unwrap().push((
-            status,
-            CStr::from_ptr(category).to_string_lossy().into_owned(),
-            CStr::from_ptr(message).to_string_lossy().into_owned(),
-        ));
-    }
-}
-
 fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        *const c_char,
-    );
-    fmi2CallbackFunctions {
-        // SAFETY: see `sink_logger`.
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                Fixed,
-                unsafe extern "C" fn(
-                    fmi2ComponentEnvironment,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                    ...
-                ),
-            >(sink_logger)
-        }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: sink as *const Sink as *mut c_void,
-    }
+    super::master::callbacks(Some(sink))
 }
 
 fn new_instance(sink: &Sink) -> fmi2Component {
@@ -255,7 +205,7 @@ fn set_torque(c: fmi2Component, t: f64) -> fmi2Status {
 
 #[test]
 fn failed_step_is_discarded_and_rolled_back() {
-    let sink = Sink(Mutex::new(vec![]));
+    let sink = Sink::default();
     let c = new_instance(&sink);
     init(c);
     assert_eq!(set_torque(c, 10.0), fmi2Status::fmi2OK);
@@ -312,7 +262,7 @@ fn failed_step_is_discarded_and_rolled_back() {
 
 #[test]
 fn panic_becomes_error_state_and_reset_recovers() {
-    let sink = Sink(Mutex::new(vec![]));
+    let sink = Sink::default();
     let c = new_instance(&sink);
     init(c);
     assert_eq!(set_torque(c, 666.0), fmi2Status::fmi2OK);
@@ -339,7 +289,7 @@ fn panic_becomes_error_state_and_reset_recovers() {
 
 #[test]
 fn build_error_names_the_parameter_and_keeps_initialization_mode() {
-    let sink = Sink(Mutex::new(vec![]));
+    let sink = Sink::default();
     let c = new_instance(&sink);
     unsafe {
         let m = -1.0;

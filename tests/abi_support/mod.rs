@@ -4,8 +4,8 @@
 #![allow(dead_code, non_snake_case, clippy::type_complexity)]
 
 use helical_gear_rotor::fmi::types::*;
-use std::ffi::{CStr, CString, c_char, c_void};
-use std::sync::{Arc, Mutex, OnceLock};
+use std::ffi::{CString, c_void};
+use std::sync::{Arc, OnceLock};
 
 pub type C = fmi2Component;
 pub type Vr = *const fmi2ValueReference;
@@ -95,72 +95,9 @@ pub fn load_api(file: &str) -> &'static Api {
     })
 }
 
-/// Log lines of one instance: (status, category, message).
-#[derive(Default)]
-pub struct Sink(pub Mutex<Vec<(fmi2Status, String, String)>>);
+pub use helical_gear_rotor::fmi::master::LogSink as Sink;
 
-impl Sink {
-    pub fn contains(&self, s: &str) -> bool {
-        self.0.lock().unwrap().iter().any(|(_, _, m)| m.contains(s))
-    }
-    pub fn dump(&self) -> String {
-        format!("{:?}", self.0.lock().unwrap())
-    }
-}
-
-/// Non-variadic implementation of the variadic logger: the FMU always passes "%s" and
-/// exactly one string vararg, which the x86-64 / AArch64 Linux ABIs pass like a fixed
-/// argument. The format is asserted to be "%s".
-pub unsafe extern "C" fn logger(
-    env: fmi2ComponentEnvironment,
-    _name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    message: *const c_char,
-) {
-    unsafe {
-        let sink = &*(env as *const Sink);
-        let fmt = CStr::from_ptr(format).to_string_lossy().into_owned();
-        sink.0.lock().unwrap().push((
-            status,
-            CStr::from_ptr(category).to_string_lossy().into_owned(),
-            if fmt == "%s" {
-                CStr::from_ptr(message).to_string_lossy().into_owned()
-            } else {
-                format!("BAD FORMAT {fmt}")
-            },
-        ));
-    }
-}
-
-pub type FixedLogger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    *const c_char,
-);
-
+/// Callbacks that log into `sink`.
 pub fn callbacks(sink: &Arc<Sink>) -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                FixedLogger,
-                unsafe extern "C" fn(
-                    fmi2ComponentEnvironment,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                    ...
-                ),
-            >(logger)
-        }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: Arc::as_ptr(sink) as *mut c_void,
-    }
+    helical_gear_rotor::fmi::master::callbacks(Some(sink))
 }

@@ -9,52 +9,11 @@ use helical_gear_rotor::fmi::types::*;
 use helical_gear_rotor::rotor_fmu::fmi2_exports::*;
 use helical_gear_rotor::rotor_fmu::variables::GUID;
 use helical_gear_rotor::simulation::{Simulation, SimulationOptions};
-use std::ffi::{CString, c_char, c_void};
+use std::ffi::{CString, c_char};
 
-type FixedLogger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    fmi2String,
-);
-
-/// Discards every message (the FMU always calls it with "%s" and one string).
-unsafe extern "C" fn quiet(
-    _: fmi2ComponentEnvironment,
-    _: fmi2String,
-    _: fmi2Status,
-    _: fmi2String,
-    _: fmi2String,
-    m: fmi2String,
-) {
-    if std::env::var_os("HGR_FUZZ_LOG").is_some() {
-        eprintln!("{:?}", unsafe { std::ffi::CStr::from_ptr(m) });
-    }
-}
-
+/// Callbacks that discard every message.
 fn callbacks() -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        // SAFETY: the variadic part is never read by `quiet`.
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                FixedLogger,
-                unsafe extern "C" fn(
-                    fmi2ComponentEnvironment,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                    ...
-                ),
-            >(quiet)
-        }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut::<c_void>(),
-    }
+    helical_gear_rotor::fmi::master::callbacks(None)
 }
 
 /// A fresh instance, initialized with 2 elements per shaft if `init`.
