@@ -5,10 +5,11 @@
 
 use std::f64::consts::PI;
 
-use helical_gear_rotor::dof::{self, NODE_DOF};
 use helical_gear_rotor::spec::{BearingSpec, DiskSpec, Material, RotorSpec, ShaftSpec};
 use helical_gear_rotor::structure::RotorModel;
-use helical_gear_rotor::structure::modal::{ModeKind, Whirl, rotor_modes_at_speed, undamped_modes};
+use helical_gear_rotor::structure::modal::{
+    ModeKind, Whirl, mode_kind, rotor_modes_at_speed, undamped_modes,
+};
 
 fn single_shaft(
     material: Material,
@@ -39,29 +40,17 @@ fn single_shaft(
     }
 }
 
-/// Elastic modes of one kind (by kinetic-energy share on diag(M)), ascending [Hz].
+/// Elastic modes of one kind (the library's classification, [`mode_kind`]), ascending
+/// [Hz]. The closed forms each test compares these lists with are per kind, so a mode
+/// classified wrongly fails them too.
 fn frequencies_of_kind(model: &RotorModel, kind: ModeKind) -> Vec<f64> {
     let modes = undamped_modes(model.mass.as_ref(), model.stiffness.as_ref()).unwrap();
     let n = model.dof_count();
+    let mdiag: Vec<f64> = (0..n).map(|i| model.mass[(i, i)]).collect();
     let mut out = Vec::new();
     for (j, w2) in modes.omega2.iter().enumerate().skip(modes.rigid) {
-        let mut e = [0.0; 3];
-        for i in 0..n {
-            let v = modes.shapes[(i, j)].powi(2) * model.mass[(i, i)];
-            match i % NODE_DOF {
-                dof::X => e[2] += v,
-                dof::THETA_X => e[1] += v,
-                _ => e[0] += v,
-            }
-        }
-        let k = if e[0] >= e[1] && e[0] >= e[2] {
-            ModeKind::Lateral
-        } else if e[1] >= e[2] {
-            ModeKind::Torsional
-        } else {
-            ModeKind::Axial
-        };
-        if k == kind {
+        let amplitude2: Vec<f64> = (0..n).map(|i| modes.shapes[(i, j)].powi(2)).collect();
+        if mode_kind(&amplitude2, &mdiag) == kind {
             out.push(w2.sqrt() / (2.0 * PI));
         }
     }

@@ -217,28 +217,36 @@ pub fn complex_modes(
     Ok(modes)
 }
 
-fn classify(
-    s: c64,
-    shape: Vec<c64>,
-    mdiag: &[f64],
-    spin_sign: &impl Fn(usize) -> f64,
-) -> SpeedMode {
+/// What a mode shape mostly moves: the largest of its lateral, torsional and axial
+/// kinetic-energy shares Σ |q_i|²·M_ii, from the squared amplitudes `amplitude2[i]` = |q_i|²
+/// of each DOF (model order) and the mass diagonal `mdiag`.
+pub fn mode_kind(amplitude2: &[f64], mdiag: &[f64]) -> ModeKind {
     let mut energy = [0.0; 3];
-    for (i, q) in shape.iter().enumerate() {
-        let e = q.norm_sqr() * mdiag[i];
+    for (i, (a2, m)) in amplitude2.iter().zip(mdiag).enumerate() {
+        let e = a2 * m;
         match i % NODE_DOF {
             dof::X => energy[2] += e,
             dof::THETA_X => energy[1] += e,
             _ => energy[0] += e,
         }
     }
-    let kind = if energy[0] >= energy[1] && energy[0] >= energy[2] {
+    if energy[0] >= energy[1] && energy[0] >= energy[2] {
         ModeKind::Lateral
     } else if energy[1] >= energy[2] {
         ModeKind::Torsional
     } else {
         ModeKind::Axial
-    };
+    }
+}
+
+fn classify(
+    s: c64,
+    shape: Vec<c64>,
+    mdiag: &[f64],
+    spin_sign: &impl Fn(usize) -> f64,
+) -> SpeedMode {
+    let amplitude2: Vec<f64> = shape.iter().map(|q| q.norm_sqr()).collect();
+    let kind = mode_kind(&amplitude2, mdiag);
     let nodes = shape.len() / NODE_DOF;
     let amp = |node0: usize| {
         shape[NODE_DOF * node0 + dof::Y].norm_sqr() + shape[NODE_DOF * node0 + dof::Z].norm_sqr()
