@@ -7,17 +7,17 @@
 /// Number of DOF per node.
 pub const NODE_DOF: usize = 6;
 
-/// Axial displacement [m].
+/// Axial displacement \[m\].
 pub const X: usize = 0;
-/// Lateral displacement along y [m].
+/// Lateral displacement along y \[m\].
 pub const Y: usize = 1;
-/// Lateral displacement along z [m].
+/// Lateral displacement along z \[m\].
 pub const Z: usize = 2;
-/// Torsion θx [rad], the vibratory angle from the nominal rotation.
+/// Torsion θx \[rad\], the vibratory angle from the nominal rotation.
 pub const THETA_X: usize = 3;
-/// Rotation about y [rad] (dz/dx = −θy).
+/// Rotation about y \[rad\] (dz/dx = −θy).
 pub const THETA_Y: usize = 4;
-/// Rotation about z [rad] (dy/dx = θz).
+/// Rotation about z \[rad\] (dy/dx = θz).
 pub const THETA_Z: usize = 5;
 
 /// The lateral DOFs of a node (bending planes x–y and x–z).

@@ -1,12 +1,28 @@
-//! Helical-gear rotor–bearing dynamics: two parallel shafts of 6-DOF Timoshenko elements,
-//! gear disks, anisotropic bearings, axial stops and a torsional load coupling, with modal
-//! analysis. The physics knows nothing of FMI: the generic FMI 2.0 Co-Simulation layer
-//! lives in [`fmi`] and the adapter between the two, the only module that knows both the
-//! FMU's parameter names and the physics, in [`rotor_fmu`] (both behind the default
-//! feature `fmi`; `--no-default-features` builds the physics alone).
+//! Helical-gear rotor–bearing dynamics (Huang et al., *Symmetry* 18 (2026) 624): two
+//! parallel shafts of 6-DOF Timoshenko elements, gear disks, anisotropic bearings, a
+//! helical mesh with time-varying stiffness, eccentric masses, Newmark-β time integration
+//! and dynamic stress, as a library and as an FMI 2.0 Co-Simulation FMU.
 //!
-//! Conventions (see README "Model"): shafts along +x, node DOF (x, y, z, θx, θy, θz),
-//! SI units, 1-based node numbers in the specification as in the paper.
+//! ```no_run
+//! use helical_gear_rotor::{RotorSpec, Simulation, SimulationOptions};
+//! let rpm = std::f64::consts::PI / 30.0;
+//! let mut sim = Simulation::new(&RotorSpec::paper(), SimulationOptions::default(), 126.0, 10_000.0 * rpm)?;
+//! sim.advance_to(0.1)?;
+//! println!("gear 1 at y = {} m", sim.outputs().gear1[1]);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! The layers, from the data to the FMU (`ARCHITECTURE.md`; the model: `docs/model.md`):
+//! - [`spec`], [`dof`], [`checks`], [`error`]: the rotor as data, the DOF order, the rules
+//!   its values obey, typed errors;
+//! - [`structure`]: the shaft elements, disks, bearings, load coupling, Rayleigh damping,
+//!   their assembly and modal analysis;
+//! - [`gear`]: tooth geometry, mesh stiffness, the mesh coupling, the eccentric masses;
+//! - [`strength`]: strength criteria, section stresses, stresses along the shafts;
+//! - [`solver`] and [`simulation`]: the time integration;
+//! - [`fmi`], the generic FMI 2.0 layer, and [`rotor_fmu`], the adapter that alone knows
+//!   both the FMU's variable names and the physics (feature `fmi`, default;
+//!   `--no-default-features` builds the physics alone).
 
 pub mod checks;
 pub mod dof;
@@ -22,6 +38,13 @@ pub mod spec;
 pub mod strength;
 pub mod structure;
 
-pub use error::{AnalysisError, SpecError};
-pub use spec::RotorSpec;
+pub use error::{AnalysisError, Field, SpecError};
+pub use gear::eccentric_mass::UnbalanceModel;
+pub use gear::mesh_stiffness::MeshModel;
+pub use simulation::{
+    InitialCondition, Inputs, Outputs, SetupError, SimState, Simulation, SimulationOptions,
+    SolverKind, StepError,
+};
+pub use spec::{RotorSpec, StageParams};
+pub use strength::shaft::{StressMaxima, StressOptions, stress_maxima};
 pub use structure::RotorModel;

@@ -14,19 +14,19 @@ use crate::gear::mesh_stiffness::{IsoStiffnessOptions, MeshModel, validate_table
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Material {
-    /// Young's modulus E [Pa].
+    /// Young's modulus E \[Pa\].
     #[serde(rename = "E")]
     pub youngs_modulus: f64,
     /// Poisson's ratio ν [-].
     pub nu: f64,
     /// Density ρ [kg/m³].
     pub rho: f64,
-    /// Uniaxial yield strength [Pa] (used by the stress criteria's safety factor).
+    /// Uniaxial yield strength \[Pa\] (used by the stress criteria's safety factor).
     pub yield_strength: f64,
 }
 
 impl Material {
-    /// Shear modulus G = E / (2(1 + ν)) [Pa].
+    /// Shear modulus G = E / (2(1 + ν)) \[Pa\].
     pub fn shear_modulus(&self) -> f64 {
         self.youngs_modulus / (2.0 * (1.0 + self.nu))
     }
@@ -46,11 +46,11 @@ impl Material {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ElementSpec {
-    /// Element length L [m].
+    /// Element length L \[m\].
     pub length: f64,
-    /// Outer radius r_o [m].
+    /// Outer radius r_o \[m\].
     pub outer_radius: f64,
-    /// Inner radius r_i [m]; 0 for a solid section.
+    /// Inner radius r_i \[m\]; 0 for a solid section.
     #[serde(default)]
     pub inner_radius: f64,
 }
@@ -90,7 +90,7 @@ impl ShaftSpec {
 pub struct DiskSpec {
     /// 1-based global node.
     pub node: usize,
-    /// Mass m [kg].
+    /// Mass m \[kg\].
     pub mass: f64,
     /// Diametral moment of inertia I_d [kg·m²] (about y and z).
     pub id: f64,
@@ -168,11 +168,11 @@ pub struct LoadCouplingSpec {
 pub struct UnbalanceSpec {
     /// 1-based global node (a gear node).
     pub node: usize,
-    /// Unbalance mass m_u [kg].
+    /// Unbalance mass m_u \[kg\].
     pub mass: f64,
-    /// Eccentricity e [m].
+    /// Eccentricity e \[m\].
     pub eccentricity: f64,
-    /// Initial angle of the mass from +y toward +z [rad].
+    /// Initial angle of the mass from +y toward +z \[rad\].
     #[serde(default)]
     pub phase: f64,
 }
@@ -211,7 +211,7 @@ pub struct GearPairSpec {
     pub gear2_node: usize,
     /// Tooth geometry (ISO 21771 inputs).
     pub gears: GearParams,
-    /// Direction of gear 2's centre seen from gear 1, from +y toward +z [rad] (MODEL.md ψ).
+    /// Direction of gear 2's centre seen from gear 1, from +y toward +z \[rad\] (MODEL.md ψ).
     #[serde(default)]
     pub centre_line_angle: f64,
     /// +1: gear 1 drives with positive torque about +x (drive flank); −1: the other flank.
@@ -223,7 +223,7 @@ pub struct GearPairSpec {
     /// Mesh stiffness model code ([`MeshModel::CODES`]; 2 needs `mesh_table`).
     #[serde(default = "one_i64")]
     pub mesh_model: i64,
-    /// Table of (mesh phase [rad] in [0, 2π), transverse stiffness [N/m]) for model 2.
+    /// Table of (mesh phase \[rad\] in [0, 2π), transverse stiffness [N/m]) for model 2.
     #[serde(default)]
     pub mesh_table: Option<Vec<(f64, f64)>>,
     /// Torque on gear 1 for ISO 6336's low-load correction of c′ [N·m].
@@ -309,9 +309,9 @@ impl GearPairSpec {
 /// The parameters of a two-equal-shaft stage (the FMU's parameter set; MODEL.md names).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StageParams {
-    /// Length of each shaft [m].
+    /// Length of each shaft \[m\].
     pub shaft_length: f64,
-    /// Radius of each shaft [m].
+    /// Radius of each shaft \[m\].
     pub shaft_radius: f64,
     /// Elements per shaft (even: the gear sits at the middle node).
     pub shaft_elements: usize,

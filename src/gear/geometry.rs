@@ -43,15 +43,15 @@ impl Hand {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GearParams {
-    /// Normal module mn [m].
+    /// Normal module mn \[m\].
     pub normal_module: f64,
     /// Numbers of teeth [z1 (driver), z2 (driven)] [-].
     pub teeth: [u32; 2],
-    /// Reference helix angle β [rad], 0 for spur gears, in [0, 45°).
+    /// Reference helix angle β \[rad\], 0 for spur gears, in [0, 45°).
     pub helix_angle: f64,
     /// Hand of gear 1 (gear 2 is the opposite hand) [-].
     pub hand1: Hand,
-    /// Normal pressure angle αn of the basic rack [rad], in (0, 35°).
+    /// Normal pressure angle αn of the basic rack \[rad\], in (0, 35°).
     pub normal_pressure_angle: f64,
     /// Addendum coefficient ha* = haP/mn of the basic rack [-].
     pub addendum_coefficient: f64,
@@ -59,7 +59,7 @@ pub struct GearParams {
     pub clearance_coefficient: f64,
     /// Profile shift coefficients [x1, x2] [-].
     pub profile_shift: [f64; 2],
-    /// Common face width b [m].
+    /// Common face width b \[m\].
     pub face_width: f64,
 }
 
@@ -92,13 +92,13 @@ pub enum GearError {
     /// `normal_module` is not a finite positive number.
     #[error("normal_module must be finite and > 0, got {value} m")]
     InvalidModule {
-        /// Offending value [m].
+        /// Offending value \[m\].
         value: f64,
     },
     /// `face_width` is not a finite positive number.
     #[error("face_width must be finite and > 0, got {value} m")]
     InvalidFaceWidth {
-        /// Offending value [m].
+        /// Offending value \[m\].
         value: f64,
     },
     /// `teeth[gear-1]` is zero.
@@ -112,13 +112,13 @@ pub enum GearError {
     /// `helix_angle` outside [0, 45°).
     #[error("helix_angle must be in [0, 45°), got {value} rad")]
     HelixAngleOutOfRange {
-        /// Offending value [rad].
+        /// Offending value \[rad\].
         value: f64,
     },
     /// `normal_pressure_angle` outside (0, 35°).
     #[error("normal_pressure_angle must be in (0, 35°), got {value} rad")]
     PressureAngleOutOfRange {
-        /// Offending value [rad].
+        /// Offending value \[rad\].
         value: f64,
     },
     /// `addendum_coefficient` not finite and > 0.
@@ -157,9 +157,9 @@ pub enum GearError {
     TipInterference {
         /// Gear (1 or 2) whose tip intrudes.
         gear: usize,
-        /// √(ra² − rb²) of that gear [m].
+        /// √(ra² − rb²) of that gear \[m\].
         path: f64,
-        /// Limit a·sin αwt [m].
+        /// Limit a·sin αwt \[m\].
         limit: f64,
     },
     /// Generation with the basic-rack cutter undercuts gear `gear`.
@@ -177,13 +177,13 @@ pub enum GearError {
 /// Tooth forces on gear 1 from a torque on gear 1 (magnitudes, N).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ToothForces {
-    /// Tangential force at the working pitch circle Ft = T / rw1 [N].
+    /// Tangential force at the working pitch circle Ft = T / rw1 \[N\].
     pub tangential: f64,
-    /// Radial force Fr = Ft tan αwt [N].
+    /// Radial force Fr = Ft tan αwt \[N\].
     pub radial: f64,
-    /// Axial force Fa = Ft tan βw (= Ft tan β without shift) [N].
+    /// Axial force Fa = Ft tan βw (= Ft tan β without shift) \[N\].
     pub axial: f64,
-    /// Normal force on the flank Fn = T / (rb1 cos βb) [N].
+    /// Normal force on the flank Fn = T / (rb1 cos βb) \[N\].
     pub normal: f64,
 }
 
@@ -217,37 +217,37 @@ pub fn inverse_involute(inv: f64) -> f64 {
 pub struct GearGeometry {
     /// The validated input parameters.
     pub params: GearParams,
-    /// Transverse module mt = mn / cos β [m].
+    /// Transverse module mt = mn / cos β \[m\].
     pub transverse_module: f64,
-    /// Transverse pressure angle αt = atan(tan αn / cos β) [rad].
+    /// Transverse pressure angle αt = atan(tan αn / cos β) \[rad\].
     pub transverse_pressure_angle: f64,
-    /// Working transverse pressure angle αwt [rad].
+    /// Working transverse pressure angle αwt \[rad\].
     pub working_pressure_angle: f64,
-    /// Base helix angle βb, sin βb = sin β cos αn [rad].
+    /// Base helix angle βb, sin βb = sin β cos αn \[rad\].
     pub base_helix_angle: f64,
-    /// Helix angle at the working pitch cylinder, tan βw = tan βb / cos αwt [rad].
+    /// Helix angle at the working pitch cylinder, tan βw = tan βb / cos αwt \[rad\].
     pub working_helix_angle: f64,
-    /// Reference (pitch) radii r = z mt / 2 [m].
+    /// Reference (pitch) radii r = z mt / 2 \[m\].
     pub pitch_radius: [f64; 2],
-    /// Working pitch radii rw = rb / cos αwt [m].
+    /// Working pitch radii rw = rb / cos αwt \[m\].
     pub working_pitch_radius: [f64; 2],
-    /// Base radii rb = r cos αt [m].
+    /// Base radii rb = r cos αt \[m\].
     pub base_radius: [f64; 2],
-    /// Tip radii ra = r + mn (ha* + x) [m].
+    /// Tip radii ra = r + mn (ha* + x) \[m\].
     pub tip_radius: [f64; 2],
-    /// Root radii rf = r − mn (ha* + c* − x) [m].
+    /// Root radii rf = r − mn (ha* + c* − x) \[m\].
     pub root_radius: [f64; 2],
-    /// Working centre distance a [m].
+    /// Working centre distance a \[m\].
     pub centre_distance: f64,
-    /// Transverse base pitch pbt = π mt cos αt [m].
+    /// Transverse base pitch pbt = π mt cos αt \[m\].
     pub transverse_base_pitch: f64,
-    /// Normal base pitch pbn = π mn cos αn [m].
+    /// Normal base pitch pbn = π mn cos αn \[m\].
     pub normal_base_pitch: f64,
-    /// Length of path of contact gα [m] (transverse plane).
+    /// Length of path of contact gα \[m\] (transverse plane).
     pub path_of_contact: f64,
-    /// Length of path of approach (from the driven tip to the pitch point) [m].
+    /// Length of path of approach (from the driven tip to the pitch point) \[m\].
     pub path_of_approach: f64,
-    /// Length of path of recess (from the pitch point to the driver tip) [m].
+    /// Length of path of recess (from the pitch point to the driver tip) \[m\].
     pub path_of_recess: f64,
     /// Transverse contact ratio εα = gα / pbt [-].
     pub transverse_contact_ratio: f64,
@@ -406,7 +406,7 @@ impl GearGeometry {
         })
     }
 
-    /// Mesh (tooth-passing) frequency f = z1 n1 / 60 [Hz] for a driver speed in rpm.
+    /// Mesh (tooth-passing) frequency f = z1 n1 / 60 \[Hz\] for a driver speed in rpm.
     pub fn mesh_frequency_hz(&self, driver_speed_rpm: f64) -> f64 {
         self.params.teeth[0] as f64 * driver_speed_rpm / 60.0
     }

@@ -120,7 +120,7 @@ impl GearMesh {
         }))
     }
 
-    /// Mesh phase p = z1·φ1 [rad] for the driver's rotation angle φ1 [rad].
+    /// Mesh phase p = z1·φ1 \[rad\] for the driver's rotation angle φ1 \[rad\].
     pub fn mesh_phase(&self, driver_angle: f64) -> f64 {
         self.z1 * driver_angle
     }
@@ -135,7 +135,7 @@ impl GearMesh {
         self.stiffness.mean() / (self.cos_bb * self.cos_bb)
     }
 
-    /// δ_n = v·q [m] from the global displacement vector.
+    /// δ_n = v·q \[m\] from the global displacement vector.
     pub fn deflection(&self, q: &[f64]) -> f64 {
         self.dofs
             .iter()
@@ -144,13 +144,13 @@ impl GearMesh {
             .sum()
     }
 
-    /// Dynamic tooth force along the normal F_n = k_n δ_n + c_n δ̇_n [N].
+    /// Dynamic tooth force along the normal F_n = k_n δ_n + c_n δ̇_n \[N\].
     pub fn tooth_force(&self, q: &[f64], qdot: &[f64], mesh_phase: f64) -> f64 {
         self.normal_stiffness(mesh_phase) * self.deflection(q)
             + self.damping * self.deflection(qdot)
     }
 
-    /// Dynamic transmission error on the transverse line of action δ_t = δ_n/cos βb [m].
+    /// Dynamic transmission error on the transverse line of action δ_t = δ_n/cos βb \[m\].
     pub fn transmission_error(&self, q: &[f64]) -> f64 {
         self.deflection(q) / self.cos_bb
     }

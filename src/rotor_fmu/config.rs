@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use super::params::bad;
 use crate::spec::RotorSpec;
 
-/// Largest `model.config` file read [bytes].
+/// Largest `model.config` file read \[bytes\].
 pub const MAX_CONFIG_BYTES: u64 = 16 << 20;
 
 /// Where `model.config` points: absolute as is, relative against the resources directory.

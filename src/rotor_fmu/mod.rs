@@ -3,8 +3,8 @@
 //! `modelDescription/modelDescription.xml`) and the library's types.
 //!
 //! * [`RotorFmu::build`] validates every parameter (the message names the FMU parameter and
-//!   its value, in the FMU's units), maps them to [`StageParams`], [`SimulationOptions`] and
-//!   [`StressOptions`] (rpm → rad/s, deg → rad), builds the [`RotorSpec`] (or reads it from
+//!   its value, in the FMU's units), maps them to [`StageParams`](crate::StageParams), [`SimulationOptions`](crate::SimulationOptions) and
+//!   [`StressOptions`] (rpm → rad/s, deg → rad), builds the [`RotorSpec`](crate::RotorSpec) (or reads it from
 //!   `model.config`) and the [`Simulation`] at the inputs' current values.
 //! * [`RotorFmu::do_step`] passes the inputs (value at the step start and slope, in SI) to
 //!   [`Simulation::set_inputs`] and advances with [`Simulation::advance_to`].
@@ -52,7 +52,7 @@ pub const MAX_INTERNAL_STEPS_PER_DOSTEP: f64 = 1e7;
 pub struct RotorFmu {
     sim: Simulation,
     stress_options: StressOptions,
-    /// Yield strength for the safety factor [Pa].
+    /// Yield strength for the safety factor \[Pa\].
     yield_strength: f64,
     /// Outputs of the current state (invalidated by a step or a restore).
     outputs: Option<Outputs>,

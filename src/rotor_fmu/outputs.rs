@@ -24,7 +24,7 @@ pub(super) enum Quantity {
         gear: usize,
         dof: usize,
     },
-    /// Force of bearing `bearing` (spec order) along y (`axis` 0) or z (1) [N].
+    /// Force of bearing `bearing` (spec order) along y (`axis` 0) or z (1) \[N\].
     BearingForce {
         bearing: usize,
         axis: usize,

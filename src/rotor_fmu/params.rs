@@ -20,7 +20,7 @@ use crate::spec::{
 };
 use crate::strength::criteria::UstParams;
 
-/// Smallest non-zero `solver.dt` [s].
+/// Smallest non-zero `solver.dt` \[s\].
 pub const MIN_SOLVER_DT: f64 = 1e-8;
 
 /// Largest `shaft.elements`: 128 (1,548 DOF, the largest size benchmarked) builds in about

@@ -3,7 +3,7 @@
 //! Woodbury precomputations, one entry per (Δt, Ω_c), the two most recent kept (a master
 //! alternating two step sizes, or a speed ramp crossing a band edge, reuses them).
 
-/// Factorizations of type `F` keyed by (Δt [s], Ω_c [rad/s]).
+/// Factorizations of type `F` keyed by (Δt \[s\], Ω_c [rad/s]).
 #[derive(Debug, Clone)]
 pub(super) struct FactorCache<F> {
     entries: Vec<Entry<F>>,

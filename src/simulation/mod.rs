@@ -68,13 +68,13 @@ pub enum InitialCondition {
 /// Modelling and solver choices (the FMU's parameters besides the rotor specification).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimulationOptions {
-    /// Largest internal step [s]; 0 = automatic: 1/20 of the mesh period at the start speed
+    /// Largest internal step \[s\]; 0 = automatic: 1/20 of the mesh period at the start speed
     /// (at least 1,000 rpm).
     pub dt: f64,
     pub newmark: NewmarkParams,
     /// Rayleigh damping ratio λ [-].
     pub damping_ratio: f64,
-    /// Rayleigh band f_i, f_j [Hz]; 0 = automatic (first natural frequency of the coupled
+    /// Rayleigh band f_i, f_j \[Hz\]; 0 = automatic (first natural frequency of the coupled
     /// system; mesh frequency at the start speed, or 20 f_i at standstill).
     pub damping_f_i: f64,
     pub damping_f_j: f64,
@@ -127,18 +127,18 @@ pub struct Inputs {
 /// The complete dynamic state (serializable for FMU state save/restore).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimState {
-    /// Time [s].
+    /// Time \[s\].
     pub time: f64,
     /// Displacements q, velocities q̇, accelerations q̈ (n each).
     pub q: Vec<f64>,
     pub qd: Vec<f64>,
     pub qdd: Vec<f64>,
-    /// Driver rotation angle φ1 = ∫Ω dt [rad].
+    /// Driver rotation angle φ1 = ∫Ω dt \[rad\].
     pub driver_angle: f64,
     pub inputs: Inputs,
     /// Internal steps taken.
     pub steps: u64,
-    /// Internal step size of the last `advance_to` [s] (reused when a master's rounding
+    /// Internal step size of the last `advance_to` \[s\] (reused when a master's rounding
     /// makes the next communication step differ from it by < 1e-9).
     pub last_step: f64,
     /// With a modal reduction: the reduced coordinates η, η̇, η̈ (r each; q = T η is
@@ -188,7 +188,7 @@ pub struct Simulation {
     sys: System,
     dt: f64,
     rayleigh: Rayleigh,
-    /// Natural frequencies of the coupled system at the start speed (mean mesh) [Hz].
+    /// Natural frequencies of the coupled system at the start speed (mean mesh) \[Hz\].
     natural_frequencies: Vec<f64>,
     path: Path,
     /// The state: solver order (full model) or reduced coordinates.
@@ -239,7 +239,7 @@ impl Simulation {
         &self.sys.options
     }
 
-    /// The internal step actually used [s] (resolved from `options.dt`).
+    /// The internal step actually used \[s\] (resolved from `options.dt`).
     pub fn dt(&self) -> f64 {
         self.dt
     }
@@ -249,7 +249,7 @@ impl Simulation {
     }
 
     /// Undamped natural frequencies of the coupled system (mean mesh) at the start speed,
-    /// gyroscopic terms included [Hz], ascending, rigid modes excluded: of the dense
+    /// gyroscopic terms included \[Hz\], ascending, rigid modes excluded: of the dense
     /// analysis for full models up to 780 DOF, otherwise of the reduced system (the
     /// reduction's, or a 60-mode Ritz basis) — the higher ones then approximate.
     pub fn natural_frequencies(&self) -> &[f64] {
@@ -410,7 +410,7 @@ impl Simulation {
         Ok(())
     }
 
-    /// One Newmark step of size h [s]: inputs ramped by their rates, φ1 += Ωh + ½Ω̇h².
+    /// One Newmark step of size h \[s\]: inputs ramped by their rates, φ1 += Ωh + ½Ω̇h².
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(StepError::InvalidStep(format!("step size {h}")));

@@ -21,17 +21,17 @@ pub struct Outputs {
     /// Their velocities [m/s, rad/s].
     pub gear1_velocity: [f64; 6],
     pub gear2_velocity: [f64; 6],
-    /// Force each bearing carries (K_b q + C_b q̇) on (y, z) [N], in spec order.
+    /// Force each bearing carries (K_b q + C_b q̇) on (y, z) \[N\], in spec order.
     pub bearing_forces: Vec<[f64; 2]>,
     /// Mesh stiffness k_t(t), transverse plane [N/m].
     pub mesh_stiffness: f64,
-    /// Dynamic normal tooth force k_n δ_n + c_n δ̇_n [N].
+    /// Dynamic normal tooth force k_n δ_n + c_n δ̇_n \[N\].
     pub mesh_force: f64,
-    /// Dynamic transmission error δ_t [m].
+    /// Dynamic transmission error δ_t \[m\].
     pub dte: f64,
     /// Torque through the load coupling, positive in the sense of the shaft's rotation [N·m].
     pub output_torque: f64,
-    /// Driver rotation angle [rad] and speed [rad/s].
+    /// Driver rotation angle \[rad\] and speed [rad/s].
     pub driver_angle: f64,
     pub speed: f64,
 }
@@ -52,7 +52,7 @@ impl Simulation {
         }
     }
 
-    /// Total energy ½q̇ᵀM0q̇ + ½qᵀ(K + k̄_n v vᵀ)q of the constant structure [J].
+    /// Total energy ½q̇ᵀM0q̇ + ½qᵀ(K + k̄_n v vᵀ)q of the constant structure \[J\].
     pub fn structural_energy(&self) -> f64 {
         let st = self.state();
         let model = &self.sys.model;

@@ -103,7 +103,7 @@ pub(super) fn project(a: &BlockBand, basis: &ReductionBasis) -> Vec<f64> {
     out
 }
 
-/// Natural frequencies [Hz] of the reduced system: at rest (its Ritz values, rigid modes
+/// Natural frequencies \[Hz\] of the reduced system: at rest (its Ritz values, rigid modes
 /// dropped) and at driver speed `speed` [rad/s] with the gyroscopic terms.
 pub(super) fn frequencies(
     basis: &ReductionBasis,

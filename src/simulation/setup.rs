@@ -289,7 +289,7 @@ fn unbalances(spec: &RotorSpec, model: UnbalanceModel) -> Vec<Unbalance> {
         .collect()
 }
 
-/// Natural frequencies of the coupled system (mean mesh) [Hz]: at rest for the Rayleigh
+/// Natural frequencies of the coupled system (mean mesh) \[Hz\]: at rest for the Rayleigh
 /// band, and with the gyroscopic terms at the start speed (`modal.f*`); with a reduction
 /// those of the reduced system, whose basis is kept (no O(n³) analysis). Large full models
 /// take theirs from a Ritz basis as well: the dense gyroscopic analysis is O(n³), 3 s at

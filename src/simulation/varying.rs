@@ -42,7 +42,7 @@ impl Unbalance {
         }
     }
 
-    /// Nominal rotation [rad], speed [rad/s] and acceleration [rad/s²] of the gear at the
+    /// Nominal rotation \[rad\], speed [rad/s] and acceleration [rad/s²] of the gear at the
     /// driver angle `angle` and `inputs`.
     pub fn nominal(&self, angle: f64, inputs: &Inputs) -> (f64, f64, f64) {
         (
@@ -59,7 +59,7 @@ pub(super) struct VaryingContext<'a> {
     pub unbalances: &'a [Unbalance],
     pub model: UnbalanceModel,
     pub paper_faithful: bool,
-    /// Driver angle [rad] and inputs at t_{n+1}.
+    /// Driver angle \[rad\] and inputs at t_{n+1}.
     pub angle: f64,
     pub next: &'a Inputs,
     /// βΔt², γΔt.

@@ -2,8 +2,8 @@
 //! constants, banded matrices and their factorizations, dense vector kernels and the modal
 //! reduction basis.
 
-pub mod banded;
-pub mod kernels;
+pub(crate) mod banded;
+pub(crate) mod kernels;
 pub mod modal_reduction;
 pub mod newmark;
-pub mod woodbury;
+pub(crate) mod woodbury;

@@ -34,8 +34,8 @@ pub fn axial_stop_matrices(a: &AxialStopSpec) -> (Matrix6<f64>, Matrix6<f64>) {
     (k, c)
 }
 
-/// Force the bearing carries on (y, z) [N]: the (y, z) rows of K q + C q̇ of
-/// [`bearing_matrices`] for the node's displacements `(y, z)` [m] and velocities
+/// Force the bearing carries on (y, z) \[N\]: the (y, z) rows of K q + C q̇ of
+/// [`bearing_matrices`] for the node's displacements `(y, z)` \[m\] and velocities
 /// `(vy, vz)` [m/s] (the force on the shaft is its negative).
 pub fn bearing_force(b: &BearingSpec, (y, z): (f64, f64), (vy, vz): (f64, f64)) -> [f64; 2] {
     [

@@ -8,7 +8,7 @@ use nalgebra::Matrix6;
 
 use crate::spec::DiskSpec;
 
-/// A rigid disk: mass m [kg], diametral I_d and polar I_p inertia [kg·m²].
+/// A rigid disk: mass m \[kg\], diametral I_d and polar I_p inertia [kg·m²].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Disk {
     pub mass: f64,

@@ -15,7 +15,7 @@ pub fn load_coupling_matrices(l: &LoadCouplingSpec) -> (Matrix6<f64>, Matrix6<f6
     (k, c)
 }
 
-/// Torque carried by the coupling [N·m] for the node's vibratory angle θx [rad] and rate
+/// Torque carried by the coupling [N·m] for the node's vibratory angle θx \[rad\] and rate
 /// θ̇x [rad/s]: T = k θx + c θ̇x (positive when it resists positive θx).
 pub fn coupling_torque(l: &LoadCouplingSpec, theta_x: f64, theta_x_rate: f64) -> f64 {
     l.stiffness * theta_x + l.damping * theta_x_rate

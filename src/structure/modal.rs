@@ -31,7 +31,7 @@ pub struct UndampedModes {
 }
 
 impl UndampedModes {
-    /// Natural frequencies [Hz] of the elastic modes (rigid-body modes excluded).
+    /// Natural frequencies \[Hz\] of the elastic modes (rigid-body modes excluded).
     pub fn frequencies_hz(&self) -> Vec<f64> {
         self.omega2[self.rigid..]
             .iter()
@@ -158,7 +158,7 @@ pub enum ModeKind {
 /// A complex mode at speed.
 #[derive(Debug, Clone)]
 pub struct SpeedMode {
-    /// Damped natural frequency Im(s)/2π [Hz].
+    /// Damped natural frequency Im(s)/2π \[Hz\].
     pub frequency_hz: f64,
     /// Damping ratio −Re(s)/|s| [-].
     pub damping_ratio: f64,
@@ -311,13 +311,13 @@ pub fn rotor_modes_at_speed(
 /// One speed of a Campbell diagram: the first modes' frequencies, kinds and whirls.
 #[derive(Debug, Clone)]
 pub struct CampbellPoint {
-    /// Driver speed [rpm].
+    /// Driver speed \[rpm\].
     pub speed_rpm: f64,
-    /// (frequency [Hz], kind, whirl) of the lowest modes, ascending.
+    /// (frequency \[Hz\], kind, whirl) of the lowest modes, ascending.
     pub modes: Vec<(f64, ModeKind, Option<Whirl>)>,
 }
 
-/// Campbell data: the lowest `count` modes at each driver speed [rpm].
+/// Campbell data: the lowest `count` modes at each driver speed \[rpm\].
 pub fn campbell(
     model: &RotorModel,
     speeds_rpm: &[f64],
@@ -344,9 +344,9 @@ pub fn campbell(
 /// A speed at which an excitation of `order` × the driver speed meets a natural frequency.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CriticalSpeed {
-    /// Driver speed [rpm].
+    /// Driver speed \[rpm\].
     pub speed_rpm: f64,
-    /// The natural frequency there [Hz] (= order·rpm/60).
+    /// The natural frequency there \[Hz\] (= order·rpm/60).
     pub frequency_hz: f64,
     pub kind: ModeKind,
     pub whirl: Option<Whirl>,

@@ -5,7 +5,7 @@
 
 use crate::error::AnalysisError;
 
-/// Rayleigh coefficients: α1 [1/s] multiplies M, α2 [s] multiplies K.
+/// Rayleigh coefficients: α1 [1/s] multiplies M, α2 \[s\] multiplies K.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rayleigh {
     pub alpha_mass: f64,

@@ -28,12 +28,12 @@ pub type Shape = SMatrix<f64, 6, 12>;
 /// A Timoshenko shaft element with its section and material constants (SI).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimoshenkoElement {
-    /// Length L [m].
+    /// Length L \[m\].
     pub length: f64,
     pub section: Section,
-    /// Young's modulus E [Pa].
+    /// Young's modulus E \[Pa\].
     pub e: f64,
-    /// Shear modulus G [Pa].
+    /// Shear modulus G \[Pa\].
     pub g: f64,
     /// Density ρ [kg/m³].
     pub rho: f64,

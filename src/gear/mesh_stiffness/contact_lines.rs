@@ -10,13 +10,13 @@ use crate::gear::geometry::GearGeometry;
 /// Contact-line geometry on the plane of action (see module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct PlaneOfAction {
-    /// gα [m]
+    /// gα \[m\]
     g: f64,
-    /// b tan βb [m]
+    /// b tan βb \[m\]
     w: f64,
-    /// b [m]
+    /// b \[m\]
     b: f64,
-    /// pbt [m]
+    /// pbt \[m\]
     pbt: f64,
     cos_bb: f64,
     /// highest line index that can touch the plane
@@ -39,7 +39,7 @@ impl PlaneOfAction {
         }
     }
 
-    /// Axial extent [m] inside the rectangle of the line with offset s.
+    /// Axial extent \[m\] inside the rectangle of the line with offset s.
     #[inline]
     pub(super) fn axial_extent(&self, s: f64) -> f64 {
         if self.w <= 0.0 {
@@ -54,7 +54,7 @@ impl PlaneOfAction {
         }
     }
 
-    /// Total contact-line length [m] at phase p (p taken modulo 2π).
+    /// Total contact-line length \[m\] at phase p (p taken modulo 2π).
     pub(super) fn length(&self, p: f64) -> f64 {
         let f = p.rem_euclid(TWO_PI) / TWO_PI;
         let mut total = 0.0;

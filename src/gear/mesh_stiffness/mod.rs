@@ -15,7 +15,7 @@
 //! [`MeshStiffness::mean_stiffness_along`].
 //!
 //! # Mesh phase convention
-//! The mesh phase is `p = z1 φ1` [rad] (φ1 = driver rotation); one mesh period
+//! The mesh phase is `p = z1 φ1` \[rad\] (φ1 = driver rotation); one mesh period
 //! is `2π` in `p` (the driver turns one transverse base pitch). `p = 0` is the
 //! instant at which a contact line enters the plane of action at the start of
 //! active contact A (where the driven gear's tip circle cuts the line of
@@ -133,7 +133,7 @@ pub enum MeshModel {
     /// Contact-line-length TVMS normalised to the ISO mean.
     #[default]
     TimeVarying,
-    /// User table of (mesh phase in [0, 2π) [rad], stiffness [N/m]),
+    /// User table of (mesh phase in [0, 2π) \[rad\], stiffness [N/m]),
     /// periodic, linearly interpolated.
     Table(Vec<(f64, f64)>),
 }
@@ -214,7 +214,7 @@ impl MeshStiffness {
         })
     }
 
-    /// Mesh stiffness [N/m] (transverse) at mesh phase `p` [rad], any real `p`
+    /// Mesh stiffness [N/m] (transverse) at mesh phase `p` \[rad\], any real `p`
     /// (period 2π). No allocation, O(log n).
     #[inline]
     pub fn stiffness(&self, mesh_phase: f64) -> f64 {
@@ -269,7 +269,7 @@ impl MeshStiffness {
         self.k_line
     }
 
-    /// Total instantaneous contact-line length on the plane of action [m]
+    /// Total instantaneous contact-line length on the plane of action \[m\]
     /// (geometric, independent of the model). O(log n).
     pub fn contact_line_length(&self, mesh_phase: f64) -> f64 {
         self.length.eval(mesh_phase)
@@ -280,15 +280,15 @@ impl MeshStiffness {
         self.plane.count(mesh_phase)
     }
 
-    /// Breakpoints of the stiffness function in [0, 2π] [rad].
+    /// Breakpoints of the stiffness function in [0, 2π] \[rad\].
     pub fn breakpoints(&self) -> &[f64] {
         &self.stiffness.x
     }
 }
 
-/// Equivalent (reduced) mass along the transverse line of action [kg]:
+/// Equivalent (reduced) mass along the transverse line of action \[kg\]:
 /// `m_e = 1 / (rb1²/Ip1 + rb2²/Ip2)` for polar moments Ip [kg·m²] and base
-/// radii rb [m]. For the flank-normal convention use `m_e / cos²βb`
+/// radii rb \[m\]. For the flank-normal convention use `m_e / cos²βb`
 /// (kinetic energy with `δt = δn / cos βb`), which, with `k_n = k_t / cos²βb`,
 /// leaves the natural frequency unchanged.
 pub fn equivalent_mass(ip1: f64, ip2: f64, rb1: f64, rb2: f64) -> f64 {

@@ -98,15 +98,6 @@ impl BandMatrix {
         self.n
     }
 
-    /// Entry (i, j) (zero outside the band).
-    pub fn get(&self, i: usize, j: usize) -> f64 {
-        if i + self.ku < j || i > j + self.kl {
-            0.0
-        } else {
-            self.data[self.at(i, j)]
-        }
-    }
-
     /// y += alpha·A·x.
     pub fn mul_add(&self, alpha: f64, x: &[f64], y: &mut [f64]) {
         let (n, kl) = (self.n, self.kl);
@@ -323,6 +314,7 @@ pub struct BandLu {
 
 impl BandLu {
     /// Solve A x = b in place (no allocation).
+    #[cfg(test)]
     pub fn solve_in_place(&self, b: &mut [f64]) {
         match &self.tri {
             Some(t) => {
@@ -382,6 +374,7 @@ impl BandLu {
     }
 
     /// Block size of the block-tridiagonal solve, if it is used.
+    #[cfg(test)]
     pub fn block_size(&self) -> Option<usize> {
         self.tri.as_ref().map(|t| t.b)
     }

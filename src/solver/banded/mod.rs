@@ -16,6 +16,8 @@
 
 mod band;
 mod block_tri;
+#[cfg(test)]
+mod tests;
 
 pub use band::{BandLu, BandMatrix};
 use block_tri::BlockTri;

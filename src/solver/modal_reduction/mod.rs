@@ -17,9 +17,12 @@
 //! gears) lies in the span of the attachment vectors: the static response is exact and
 //! the reduced mass is the identity.
 //!
-//! Everything is in the solver's DOF order (that of the [`BlockBand`]s).
+//! Everything is in the solver's DOF order (that of the block bands, `solver/banded/`).
 
 use nalgebra::{DMatrix, SymmetricEigen};
+
+#[cfg(test)]
+mod tests;
 
 use crate::error::AnalysisError;
 use crate::solver::banded::{BlockBand, BlockBandLu};

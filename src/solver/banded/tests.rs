@@ -3,9 +3,9 @@
 //! block-tridiagonal ones (the block kernels, B = 1 being the Thomas algorithm), alone and
 //! as blocks of a `BlockBand` solved in lockstep.
 
+use super::{BandMatrix, BlockBand};
 use faer::Mat;
 use faer::linalg::solvers::Solve;
-use helical_gear_rotor::solver::banded::{BandMatrix, BlockBand};
 
 /// Deterministic pseudo-random numbers in [-1, 1) (SplitMix64).
 fn rng(seed: &mut u64) -> f64 {
