@@ -2,7 +2,7 @@
 //! `guid` attribute blanked, so the GUID is a pure function of the rest of the file.
 //!
 //! Dependency-free on purpose: `build.rs` includes this file with `#[path]`, the library,
-//! the `update-guid` binary and the drift test use the same code, so the four cannot
+//! the `regenerate` binary and the drift test use the same code, so the four cannot
 //! disagree. The hash is FNV-1a 128 (change detection, not security): 128 bits are exactly
 //! a GUID, and the algorithm fits in ten lines without a crate.
 
@@ -65,7 +65,7 @@ pub fn computed_guid(xml: &str) -> String {
     )
 }
 
-/// `xml` with its guid attribute set to the computed GUID (what `update-guid` writes).
+/// `xml` with its guid attribute set to the computed GUID (what `regenerate` writes).
 pub fn with_computed_guid(xml: &str) -> Option<String> {
     let r = guid_value_range(xml)?;
     let guid = computed_guid(xml);
@@ -76,5 +76,7 @@ pub fn with_computed_guid(xml: &str) -> Option<String> {
     Some(s)
 }
 
-/// The command that rewrites the guid, quoted in every drift message.
-pub const REGENERATE_HINT: &str = "run `bash fmu_scripts/update_guid.sh` (`cargo run --release --bin update-guid`: rewrites the guid attribute of modelDescription/modelDescription.xml)";
+/// The commands that rewrite the guid, quoted in every drift message.
+pub const REGENERATE_HINT: &str = "rewrite the guid attribute with `bash fmu_scripts/regenerate.sh` \
+     (the rotor; it also writes docs/variables.md) or `bash fmu_scripts/build_motor_fmu.sh \
+     --update-guid` (the DC motor)";

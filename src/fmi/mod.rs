@@ -20,6 +20,7 @@
 pub mod api;
 pub mod boundary;
 pub mod bytes;
+pub mod docs;
 pub mod error;
 pub mod exports;
 pub mod guid;

@@ -8,8 +8,9 @@
 //! variable table. Refuses to package when the XML's guid is stale (the binary would
 //! reject the XML) or belongs to another build.
 
+use super::docs;
 use super::guid;
-use super::variables::{Causality, ModelInfo, Start};
+use super::variables::ModelInfo;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -30,59 +31,6 @@ pub struct PackageSpec<'a> {
 fn fail(msg: &str) -> ! {
     eprintln!("package: {msg}");
     std::process::exit(1)
-}
-
-fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-fn documentation(spec: &PackageSpec<'_>) -> String {
-    let info = spec.info;
-    let mut rows = String::new();
-    for v in info.variables {
-        let start = match v.start {
-            Start::None => String::new(),
-            Start::Real(x) => format!("{x}"),
-            Start::Integer(i) => i.to_string(),
-            Start::Boolean(b) => b.to_string(),
-            Start::String(s) => format!("\"{s}\""),
-        };
-        let causality = match v.causality {
-            Causality::CalculatedParameter => "calculatedParameter".to_owned(),
-            c => format!("{c:?}").to_lowercase(),
-        };
-        rows.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            html_escape(v.name),
-            v.vr,
-            v.ty,
-            causality,
-            html_escape(v.unit),
-            html_escape(&start),
-            html_escape(v.description)
-        ));
-    }
-    format!(
-        r#"<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>{name}</title>
-<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #bbb;padding:2px 6px;text-align:left}}</style>
-</head><body>
-<h1>{name} — FMI 2.0 Co-Simulation</h1>
-{description}
-<p>modelIdentifier <code>{id}</code>, GUID <code>{guid}</code>. The FMU can get, set and
-serialize its state and interpolates inputs (first derivatives).</p>
-<table><tr><th>name</th><th>vr</th><th>type</th><th>causality</th><th>unit</th><th>start</th><th>description</th></tr>
-{rows}</table>
-</body></html>
-"#,
-        name = html_escape(info.model_name),
-        id = info.model_identifier,
-        guid = info.guid,
-        description = spec.description_html,
-    )
 }
 
 fn collect_files(dir: &Path, out: &mut Vec<PathBuf>) {
@@ -177,7 +125,10 @@ pub fn run(spec: &PackageSpec<'_>) {
             std::fs::read(path).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
         add(&format!("resources/{name}"), &bytes);
     }
-    add("documentation/index.html", documentation(spec).as_bytes());
+    add(
+        "documentation/index.html",
+        docs::html(info, spec.description_html).as_bytes(),
+    );
     zip.finish()
         .unwrap_or_else(|e| fail(&format!("finishing {}: {e}", out.display())));
     println!(

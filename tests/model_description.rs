@@ -1,11 +1,14 @@
 //! One source of truth: the guid written in modelDescription.xml must be the content hash
-//! of the file (guid blanked), and the interface names of MODEL.md must all be declared.
+//! of the file (guid blanked), docs/variables.md must be the table generated from it, and
+//! the interface names the project promises (docs/model.md#fmu-interface-conventions) must
+//! all be declared.
 
 #![cfg(feature = "fmi")]
 
-use helical_gear_rotor::fmi::guid;
+use helical_gear_rotor::fmi::{docs, guid};
 use helical_gear_rotor::rotor_fmu::variables::{
-    Causality, GUID, MODEL_IDENTIFIER, VARIABLES, VarType, Variability, XML_GUID, variable_by_name,
+    Causality, GUID, MODEL_IDENTIFIER, MODEL_INFO, VARIABLES, VarType, Variability, XML_GUID,
+    variable_by_name,
 };
 
 fn xml() -> String {
@@ -43,15 +46,25 @@ fn guid_ignores_its_own_value_and_line_endings() {
     assert_eq!(
         guid::written_guid(&other),
         Some(guid::computed_guid(&xml).as_str()),
-        "update-guid writes the hash whatever the old value"
+        "regenerate writes the hash whatever the old value"
     );
     let changed = xml.replacen("start=\"126\"", "start=\"127\"", 1);
     assert_ne!(guid::computed_guid(&changed), guid::computed_guid(&xml));
 }
 
-/// The FMU's interface as MODEL.md names it ("names are part of the product").
 #[test]
-fn interface_of_model_md_is_declared() {
+fn docs_variables_md_is_generated_from_the_xml() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/variables.md");
+    let written = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        written == docs::markdown(&MODEL_INFO),
+        "docs/variables.md is stale: run `bash fmu_scripts/regenerate.sh`"
+    );
+}
+
+/// The FMU's interface as the project names it ("names are part of the product").
+#[test]
+fn interface_names_are_declared() {
     assert_eq!(MODEL_IDENTIFIER, "HelicalGearRotor");
     let mut outputs: Vec<String> = vec![];
     for g in ["gear1", "gear2"] {

@@ -1,0 +1,118 @@
+//! Documentation generated from an FMU's variable table (its modelDescription.xml): the
+//! packaged `documentation/index.html` and the Markdown variable reference of the
+//! repository (`docs/variables.md` for the rotor, written by `cargo run --bin regenerate`
+//! and checked by a test).
+
+use super::variables::{Causality, ModelInfo, Start, VariableInfo};
+
+/// The start value as written in the table (empty when there is none).
+fn start(v: &VariableInfo) -> String {
+    match v.start {
+        Start::None => String::new(),
+        Start::Real(x) => format!("{x}"),
+        Start::Integer(i) => i.to_string(),
+        Start::Boolean(b) => b.to_string(),
+        Start::String(s) => format!("\"{s}\""),
+    }
+}
+
+/// The causality as the standard spells it.
+fn causality(c: Causality) -> String {
+    match c {
+        Causality::CalculatedParameter => "calculatedParameter".to_owned(),
+        c => format!("{c:?}").to_lowercase(),
+    }
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// `documentation/index.html` of the FMU: `description_html`, then the variable table.
+pub fn html(info: &ModelInfo, description_html: &str) -> String {
+    let mut rows = String::new();
+    for v in info.variables {
+        let start = start(v);
+        let causality = causality(v.causality);
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            html_escape(v.name),
+            v.vr,
+            v.ty,
+            causality,
+            html_escape(v.unit),
+            html_escape(&start),
+            html_escape(v.description)
+        ));
+    }
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{name}</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #bbb;padding:2px 6px;text-align:left}}</style>
+</head><body>
+<h1>{name} — FMI 2.0 Co-Simulation</h1>
+{description}
+<p>modelIdentifier <code>{id}</code>, GUID <code>{guid}</code>. The FMU can get, set and
+serialize its state and interpolates inputs (first derivatives).</p>
+<table><tr><th>name</th><th>vr</th><th>type</th><th>causality</th><th>unit</th><th>start</th><th>description</th></tr>
+{rows}</table>
+</body></html>
+"#,
+        name = html_escape(info.model_name),
+        id = info.model_identifier,
+        guid = info.guid,
+        description = description_html,
+    )
+}
+
+/// The Markdown reference of `info`'s variables, grouped by causality (inputs, outputs,
+/// calculated parameters, parameters), in modelDescription order within a group.
+pub fn markdown(info: &ModelInfo) -> String {
+    let mut out = format!(
+        "# {} variables\n\n\
+         Generated from `modelDescription/modelDescription.xml` by `cargo run --bin regenerate` \
+         (`bash fmu_scripts/regenerate.sh`); do not edit: a test fails when this file is stale.\n\n\
+         modelIdentifier `{}`, GUID `{}`, {} variables. Units: SI, speeds in rpm, angles of the \
+         gear parameters in degrees.\n",
+        info.model_name,
+        info.model_identifier,
+        info.guid,
+        info.variables.len()
+    );
+    let groups = [
+        ("Inputs", Causality::Input),
+        ("Outputs", Causality::Output),
+        ("Calculated parameters", Causality::CalculatedParameter),
+        ("Parameters", Causality::Parameter),
+    ];
+    for (title, c) in groups {
+        let vars: Vec<&VariableInfo> = info.variables.iter().filter(|v| v.causality == c).collect();
+        if vars.is_empty() {
+            continue;
+        }
+        out.push_str(&format!(
+            "\n## {title}\n\n| name | vr | type | unit | start | range | description |\n|---|---|---|---|---|---|---|\n"
+        ));
+        for v in vars {
+            let bound = |b: Option<f64>| b.map_or(String::new(), |x| format!("{x}"));
+            let range = match (v.min, v.max) {
+                (None, None) => String::new(),
+                (min, max) => format!("[{}, {}]", bound(min), bound(max)),
+            };
+            out.push_str(&format!(
+                "| `{}` | {} | {:?} | {} | {} | {} | {} |\n",
+                v.name,
+                v.vr,
+                v.ty,
+                v.unit,
+                start(v).replace('|', "\\|"),
+                range,
+                v.description.replace('|', "\\|")
+            ));
+        }
+    }
+    out
+}
