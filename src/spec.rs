@@ -133,7 +133,7 @@ pub struct BearingSpec {
     pub ctt: f64,
 }
 
-/// An axial stop: an axial spring–damper to ground at a node (MODEL.md: carries the helical
+/// An axial stop: an axial spring–damper to ground at a node (docs/model.md#bearings-and-axial-stops: carries the helical
 /// axial force, which the paper's radial bearings cannot).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -147,7 +147,7 @@ pub struct AxialStopSpec {
     pub damping: f64,
 }
 
-/// Torsional load coupling (MODEL.md): a torsional spring–damper from a node to a load
+/// Torsional load coupling (docs/model.md#torsional-load-coupling): a torsional spring–damper from a node to a load
 /// whose far end turns at the nominal speed of that shaft, so it acts on the vibratory
 /// angle θx of the node alone. Torque through it = k θx + c θ̇x.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -211,7 +211,7 @@ pub struct GearPairSpec {
     pub gear2_node: usize,
     /// Tooth geometry (ISO 21771 inputs).
     pub gears: GearParams,
-    /// Direction of gear 2's centre seen from gear 1, from +y toward +z \[rad\] (MODEL.md ψ).
+    /// Direction of gear 2's centre seen from gear 1, from +y toward +z \[rad\] (ψ, docs/model.md#mesh-coupling).
     #[serde(default)]
     pub centre_line_angle: f64,
     /// +1: gear 1 drives with positive torque about +x (drive flank); −1: the other flank.
@@ -290,7 +290,7 @@ impl GearPairSpec {
         }
     }
 
-    /// The paper's pair (Tables 1–2, MODEL.md) at nodes 5 and 14.
+    /// The paper's pair (Tables 1–2; docs/model.md#the-papers-case) at nodes 5 and 14.
     pub fn paper() -> Self {
         GearPairSpec {
             gear1_node: 5,
@@ -306,7 +306,7 @@ impl GearPairSpec {
     }
 }
 
-/// The parameters of a two-equal-shaft stage (the FMU's parameter set; MODEL.md names).
+/// The parameters of a two-equal-shaft stage (the FMU's parameter set, docs/variables.md).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StageParams {
     /// Length of each shaft \[m\].
@@ -334,7 +334,7 @@ pub struct StageParams {
 }
 
 impl StageParams {
-    /// The paper's case (Section 4, Tables 1–2, MODEL.md defaults).
+    /// The paper's case (Section 4, Tables 1–2; docs/model.md#defaults-and-their-sources).
     pub fn paper() -> Self {
         let unbalance = UnbalanceSpec {
             node: 0,
@@ -376,7 +376,7 @@ impl StageParams {
 }
 
 impl RotorSpec {
-    /// The paper's case (Section 4, MODEL.md): two 1 m shafts of 8 elements, r = 15 mm,
+    /// The paper's case (Section 4; docs/model.md#the-papers-case): two 1 m shafts of 8 elements, r = 15 mm,
     /// bearings at nodes 1, 9, 10, 18, gears at nodes 5 and 14, axial stops at 1 and 10,
     /// load coupling at node 18, drive torque at node 1.
     pub fn paper() -> Self {

@@ -1,5 +1,5 @@
 //! Integration tests of the eccentric mass element (paper Section 2.2, re-derived;
-//! MODEL.md corrections). Each test names its independent reference and tolerance.
+//! the corrections of docs/model.md). Each test names its independent reference and tolerance.
 
 use std::f64::consts::PI;
 use std::ops::{Add, Mul, Neg, Sub};
@@ -394,7 +394,7 @@ fn exact_force_matches_newton_virtual_work_at_large_torsion() {
 // Paper-faithful switch
 // ---------------------------------------------------------------------------------------
 
-/// Reference: MODEL.md ("omit by default") and the paper's printed K_u(θx,θx) = m1u e² θ̇d²
+/// Reference: docs/model.md#unbalance-models ("omitted by default") and the paper's printed K_u(θx,θx) = m1u e² θ̇d²
 /// (positive). Exact equality by default; 1e-15 relative with the switch.
 #[test]
 fn paper_faithful_switch_controls_spurious_torsional_stiffness() {
@@ -549,7 +549,7 @@ fn constant_plus_varying_and_low_rank_factorization() {
 // Models, validation
 // ---------------------------------------------------------------------------------------
 
-/// Reference: MODEL.md `unbalance.model` codes (0 none, 1 constant force, 2 dynamic).
+/// Reference: the `unbalance.model` codes (docs/model.md#unbalance-models) (0 none, 1 constant force, 2 dynamic).
 #[test]
 fn model_codes_round_trip_and_unknown_code_errors() {
     for (code, model) in [

@@ -909,7 +909,10 @@ fn bad_parameters_fail_initialization_naming_the_parameter() {
     bad_parameter_case(
         Some(&res),
         |f| set_str(f, VR_MODEL_CONFIG, "missing.json"),
-        &["model.config = \"missing.json\"", "resources/missing.json"],
+        &[
+            "model.config = \"missing.json\"",
+            concat!("resources", "/missing.json"),
+        ],
         |f| set_str(f, VR_MODEL_CONFIG, ""),
     );
     // no resources directory: a relative model.config cannot be resolved

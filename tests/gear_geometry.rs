@@ -1,4 +1,4 @@
-//! Tests of `gear_geometry` against independent hand calculations
+//! Tests of `gear::geometry` against independent hand calculations
 //! (ISO 21771:2007 formulas written out step by step in each test, in mm and
 //! degrees) and against published worked examples.
 

@@ -1,4 +1,4 @@
-//! Integration tests of the stress recovery along the shafts (`src/shaft_stress.rs`).
+//! Integration tests of the stress recovery along the shafts (`src/strength/shaft.rs`).
 //! Each test names its independent reference and tolerance.
 //!
 //! References: elementary strength of materials (τ = T·r/J = 16T/(πd³), σ = M·c/I + N/A,

@@ -1,4 +1,4 @@
-//! Rotor specification: the paper's case (Section 4, MODEL.md), JSON round trip, and one
+//! Rotor specification: the paper's case (Section 4; docs/model.md#the-papers-case), JSON round trip, and one
 //! typed error per invalid field.
 
 use helical_gear_rotor::spec::RotorSpec;

@@ -218,7 +218,7 @@ fn shear_coefficient_is_cowpers() {
     assert!((el.kappa - 6.0 * 1.3 / (7.0 + 1.8)).abs() < 1e-15);
     assert!(
         (el.kappa - 0.886).abs() < 1e-3,
-        "MODEL.md: κ = 0.886 at ν = 0.3"
+        "docs/model.md: κ = 0.886 at ν = 0.3"
     );
     // Thin tube limit m → 1: κ → 2(1+ν)/(4+3ν) (Cowper).
     let tube = element(0.1, 0.015, 0.014_999).kappa;

@@ -5,7 +5,7 @@
 //! Rust exports exactly the `#[no_mangle] extern "C"` items of a cdylib.
 //!
 //! Invoke the macro exactly once per cdylib, at module level: this package does it for the
-//! rotor (`src/rotor_fmu.rs`, feature `rotor-exports`); `fmu_scripts/dc_motor` for the motor.
+//! rotor (`src/rotor_fmu/`, feature `rotor-exports`); `fmu_scripts/dc_motor` for the motor.
 
 /// Generates the 34 `#[unsafe(no_mangle)] extern "C"` FMI 2.0 Co-Simulation functions for
 /// `$model: FmuModel` (the type whose `INFO` describes the FMU).

@@ -14,7 +14,7 @@
 //! categories, modelIdentifier) is the [`ModelInfo`](variables::ModelInfo) of
 //! [`FmuModel::INFO`], generated from the FMU's modelDescription.xml by `codegen.rs`, which
 //! every FMU's build script `include!`s. This package exports the rotor
-//! (`src/rotor_fmu.rs`, feature `rotor-exports`); `fmu_scripts/dc_motor` is a second
+//! (`src/rotor_fmu/`, feature `rotor-exports`); `fmu_scripts/dc_motor` is a second
 //! package that depends on this one without that feature and exports the DC motor.
 
 pub mod api;

@@ -2,7 +2,7 @@
 //!
 //! Source: paper Section 2.2 ("Eccentric Mass Element", Eqs. (11)–(30)), **re-derived**
 //! here because the printed equations are garbled, plus the corrections recorded in
-//! `design/MODEL.md` ("Known errors in the paper's printed equations"):
+//! docs/model.md#the-papers-printing-errors-and-what-the-code-does-instead:
 //! the unbalance force acts on the lateral (y, z) DOFs, and the paper's torsional
 //! diagonal K_u(θx, θx) = m_u e² Θ̇² is spurious (omitted unless `paper_faithful`).
 //!

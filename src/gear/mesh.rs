@@ -1,7 +1,7 @@
 //! Helical gear mesh coupling: the 12×12 stiffness k(t)·v·vᵀ and damping c_m·v·vᵀ between
 //! the two gear nodes, built from the projection vector v.
 //!
-//! Geometry (MODEL.md): gear 1 at the origin of its node, gear 2's centre at distance a in
+//! Geometry (docs/model.md#mesh-coupling): gear 1 at the origin of its node, gear 2's centre at distance a in
 //! the direction (cos ψ, sin ψ) of the (y, z) plane; contact at the pitch point P, mid-face
 //! (P − O1 = r_w1 e_ψ, P − O2 = −r_w2 e_ψ). With s = drive direction (+1: gear 1 transmits
 //! positive torque about +x) and h1 = +1 for a right-hand gear 1, the unit normal of the

@@ -3,7 +3,7 @@
 //! the order is the lateral DOFs (y, z, θy, θz) node by node, then the axial DOFs, then
 //! the torsional ones (docs/model.md#solver-dof-order): nothing constant couples these
 //! chains, so each is a narrow band (half-widths 7, 1, 1) factored apart
-//! (`solver/banded.rs`); the mesh, the only coupling of the shafts, is a time-varying term
+//! (`solver/banded/`); the mesh, the only coupling of the shafts, is a time-varying term
 //! (`varying.rs`). The state of the full model is kept in this order.
 
 use faer::Mat;

@@ -26,7 +26,7 @@
 //! All criteria return an equivalent stress in Pa, normalised so that uniaxial
 //! tension `σ` gives `σ` (comparable with the uniaxial tensile strength `σt`).
 //! Source: M.-H. Yu, *Unified Strength Theory and Its Applications*, 2nd ed.,
-//! Springer 2018, ch. 4–5; with the MODEL.md corrections: the branch condition
+//! Springer 2018, ch. 4–5; with the corrections of docs/model.md#unified-strength-theory: the branch condition
 //! is `τ12 + β·σ12 ≥ τ23 + β·σ23` and the constant is `C = (1+b)·σt/(1+α)`
 //! (the printed `C = 2σt/(1+α)` holds only for `b = 1`).
 //!
@@ -224,7 +224,7 @@ impl UstParams {
     }
 }
 
-/// `true` if the first UST branch applies: τ12 + βσ12 ≥ τ23 + βσ23 (MODEL.md correction).
+/// `true` if the first UST branch applies: τ12 + βσ12 ≥ τ23 + βσ23 (docs/model.md#unified-strength-theory).
 pub fn unified_first_branch(p: &[f64; 3], params: &UstParams) -> bool {
     let [s1, s2, s3] = *p;
     let beta = params.beta();
@@ -256,7 +256,7 @@ pub fn unified_branch2(p: &[f64; 3], params: &UstParams) -> f64 {
     (p[0] + params.b * p[1]) / (1.0 + params.b) - params.alpha * p[2]
 }
 
-/// UST equivalent stress \[Pa\] comparable with σt: F·(1+α)/(1+b) (Yu 2018; MODEL.md correction of C).
+/// UST equivalent stress \[Pa\] comparable with σt: F·(1+α)/(1+b) (Yu 2018; C corrected, docs/model.md#unified-strength-theory).
 pub fn unified(p: &[f64; 3], params: &UstParams) -> f64 {
     if unified_first_branch(p, params) {
         unified_branch1(p, params)

@@ -1,21 +1,21 @@
 //! Stress along the shafts: recovery of the section resultants from the element
 //! displacements, the stress tensor at points of each section, and the strength criteria.
 //!
-//! # Method (MODEL.md "Known errors": not σ = D·B·q as printed in the paper's Section 4)
+//! # Method (docs/model.md#stress-recovery: not σ = D·B·q as printed in the paper's Section 4)
 //! For an element with nodal displacements q_e (12), the generalized strains at the station
 //! ξ = s/L come from its own interpolation ([`TimoshenkoElement::strains`], Friswell et al.
 //! 2010 §5.4, the paper's eq. 3) and the resultants from the section constitutive law:
 //!   N = EA·u′,  Vy = κGA·γy,  Vz = κGA·γz,  T = GJ·θx′,  My = EI·θy′,  Mz = EI·θz′,
 //! with γy = v′ − θz, γz = w′ + θy. All signs are `+`: the element's axial displacement
 //! field is u(x, y, z) = u0 − y·θz + z·θy (dy/dx = θz, dz/dx = −θy), so
-//! εx = u0′ − y·θz′ + z·θy′ and E·εx equals [`section_stress`](crate::strength::section)'s
+//! εx = u0′ − y·θz′ + z·θy′ and E·εx equals [`section`](crate::strength::section)'s
 //! σx = N/A − Mz·y/I + My·z/I term by term; γxy = v′ − θz, γxz = w′ + θy are the section's
 //! mean shear strains (κ: Cowper), and twist u_y = −zθx, u_z = yθx gives T = GJθx′. The
-//! resultants act on the +x face of the cut, as [`section_stress`](crate::strength::section) expects.
+//! resultants act on the +x face of the cut, as [`section`](crate::strength::section) expects.
 //! `tests/shaft_stress.rs` proves the signs: a cantilever bent toward +y (+z) is in tension
 //! on its convex −y (−z) fibre at the root.
 //!
-//! The stress tensor at a point is [`section_stress::stress_at`](crate::strength::section::stress_at): exact axial, bending and
+//! The stress tensor at a point is [`section::stress_at`](crate::strength::section::stress_at): exact axial, bending and
 //! torsion terms; transverse shear by Jourawski's engineering theory (radial cut, uniform
 //! across the wall, tangent to the boundary: 4V/3A at the neutral axis of a solid circle),
 //! not the Saint-Venant elasticity distribution. The criteria (principal stresses, von
@@ -72,9 +72,9 @@ pub enum StressError {
 pub struct StressOptions {
     /// Stations ξ = s/L ∈ \[0, 1\] \[-\] along every element (default 0, ½, 1: both node faces and mid-element).
     pub stations: Vec<f64>,
-    /// Equally spaced circumferential points per surface \[-\], ≥ 1 (default 16, as `section_stress`).
+    /// Equally spaced circumferential points per surface \[-\], ≥ 1 (default 16, as `strength::section`).
     pub angles: usize,
-    /// Unified-strength-theory parameters \[-\] (default b = ½, α = 1; Yu 2018, MODEL.md).
+    /// Unified-strength-theory parameters \[-\] (default b = ½, α = 1; Yu 2018; docs/model.md#unified-strength-theory).
     pub ust: UstParams,
 }
 

@@ -1,6 +1,6 @@
 //! Linear supports at a node, 6×6 in the node order (x, y, z, θx, θy, θz): the bearing of
 //! the paper's Section 2.3 (full 2×2 lateral k and c, eq. 31) with optional axial and
-//! torsional terms, and the axial stop of MODEL.md. Force on the shaft F = −K q − C q̇.
+//! torsional terms, and the axial stop (docs/model.md#bearings-and-axial-stops). Force on the shaft F = −K q − C q̇.
 
 use nalgebra::Matrix6;
 

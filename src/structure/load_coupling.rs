@@ -1,4 +1,4 @@
-//! Torsional load coupling (MODEL.md): a spring–damper between a shaft node and a load
+//! Torsional load coupling (docs/model.md#torsional-load-coupling): a spring–damper between a shaft node and a load
 //! whose far end turns at the shaft's nominal speed. In the vibratory coordinates (θx
 //! measured from the nominal rotation) it is a torsional spring–damper to ground.
 
