@@ -207,12 +207,12 @@ impl BandMatrix {
 
 /// Column-major band storage with room for the fill-in of pivoting (module docs).
 #[derive(Debug, Clone, PartialEq)]
-pub(super) struct Factors {
-    pub(super) n: usize,
-    pub(super) kl: usize,
-    pub(super) ku: usize,
-    pub(super) ld: usize,
-    pub(super) data: Vec<f64>,
+struct Factors {
+    n: usize,
+    kl: usize,
+    ku: usize,
+    ld: usize,
+    data: Vec<f64>,
 }
 
 impl Factors {
@@ -284,7 +284,7 @@ impl Factors {
         let tri = if pivot {
             None
         } else {
-            BlockTri::from_lu(&self)
+            BlockTri::from_lu((self.n, self.kl, self.ku), self.ld, &self.data)
         };
         Some(BandLu {
             a: self,

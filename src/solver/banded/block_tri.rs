@@ -2,8 +2,6 @@
 //! dependency chain advances a block at a time (the shaft chains: 4 × 4 node blocks for the
 //! lateral DOFs, 1 × 1 for axial and torsion).
 
-use super::band::Factors;
-
 /// Largest block size of the block-tridiagonal kernels.
 const MAX_BLOCK: usize = 8;
 
@@ -63,23 +61,28 @@ fn mat_mul(p: &[f64], q: &[f64], b: usize) -> Vec<f64> {
 }
 
 impl BlockTri {
-    /// The block form of a no-pivot band LU, with the smallest block size for which L and U
-    /// are block bidiagonal and which divides n; `None` if none up to [`MAX_BLOCK`] does.
-    pub(super) fn from_lu(f: &Factors) -> Option<Self> {
-        let (n, kl, ku, ld) = (f.n, f.kl, f.ku, f.ld);
+    /// The block form of a no-pivot band LU of size n with (kl, ku) bands, given as its
+    /// column-major factors (`ld` entries per column, the layout of the parent module's
+    /// docs), with the smallest block size for which L and U are block bidiagonal and which
+    /// divides n; `None` if none up to [`MAX_BLOCK`] does.
+    pub(super) fn from_lu(
+        (n, kl, ku): (usize, usize, usize),
+        ld: usize,
+        factors: &[f64],
+    ) -> Option<Self> {
         let kv = kl + ku;
         let l = |i: usize, j: usize| {
             if i == j {
                 1.0
             } else if i > j && i - j <= kl {
-                f.data[j * ld + kv + i - j]
+                factors[j * ld + kv + i - j]
             } else {
                 0.0
             }
         };
         let u = |i: usize, j: usize| {
             if j >= i && j - i <= ku {
-                f.data[j * ld + kv + i - j]
+                factors[j * ld + kv + i - j]
             } else {
                 0.0
             }
