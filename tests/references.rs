@@ -138,14 +138,14 @@ fn check(target: &str, bases: &[PathBuf], own: &Path) -> Result<(), String> {
 
 #[test]
 fn every_path_and_anchor_resolves_inside_the_repository() {
-    let mut broken = Vec::new();
+    let mut broken = BTreeSet::new();
     let outside = [["MODEL", ".md"].concat(), ["..", "/shared"].concat()];
     for file in texts() {
         let text = std::fs::read_to_string(&file).unwrap_or_default();
         let rel = file.strip_prefix(ROOT).unwrap().display().to_string();
         for o in &outside {
             if text.contains(o.as_str()) {
-                broken.push(format!("{rel}: names {o}, which is not in the repository"));
+                broken.insert(format!("{rel}: names {o}, which is not in the repository"));
             }
         }
         let bases = [
@@ -163,7 +163,7 @@ fn every_path_and_anchor_resolves_inside_the_repository() {
                 continue;
             }
             if let Err(why) = check(&t, &bases, &file) {
-                broken.push(format!("{rel}: {t}: {why}"));
+                broken.insert(format!("{rel}: {t}: {why}"));
             }
         }
     }
@@ -171,7 +171,7 @@ fn every_path_and_anchor_resolves_inside_the_repository() {
         broken.is_empty(),
         "{} broken references:\n{}",
         broken.len(),
-        broken.join("\n")
+        broken.into_iter().collect::<Vec<_>>().join("\n")
     );
 }
 

@@ -14,6 +14,16 @@ pub const LOG_ERROR: &str = "logStatusError";
 pub const LOG_FATAL: &str = "logStatusFatal";
 pub const LOG_CALLS: &str = "logCalls";
 
+/// Every category this layer writes to: each FMU's modelDescription declares them.
+pub const LAYER_CATEGORIES: [&str; 6] = [
+    LOG_EVENTS,
+    LOG_WARNING,
+    LOG_DISCARD,
+    LOG_ERROR,
+    LOG_FATAL,
+    LOG_CALLS,
+];
+
 /// The category a message of `status` goes to.
 pub fn category_of(status: fmi2Status) -> &'static str {
     match status {
@@ -127,17 +137,10 @@ impl Logger {
 /// The categories this layer writes to that `info` does not declare (none for a valid
 /// FMU; each FMU's tests check its own modelDescription with it).
 pub fn undeclared_categories(info: &ModelInfo) -> Vec<&'static str> {
-    [
-        LOG_EVENTS,
-        LOG_WARNING,
-        LOG_DISCARD,
-        LOG_ERROR,
-        LOG_FATAL,
-        LOG_CALLS,
-    ]
-    .into_iter()
-    .filter(|c| !info.log_categories.contains(c))
-    .collect()
+    LAYER_CATEGORIES
+        .into_iter()
+        .filter(|c| !info.log_categories.contains(c))
+        .collect()
 }
 
 #[cfg(test)]

@@ -10,7 +10,9 @@
 use std::ffi::{CStr, c_char, c_void};
 use std::sync::Mutex;
 
-use super::types::{fmi2CallbackFunctions, fmi2ComponentEnvironment, fmi2Status, fmi2String};
+use super::types::{
+    fmi2CallbackFunctions, fmi2ComponentEnvironment, fmi2LoggerFn, fmi2Status, fmi2String,
+};
 
 /// One log line: status, category, message.
 pub type LogLine = (fmi2Status, String, String);
@@ -84,19 +86,7 @@ pub fn callbacks(sink: Option<&LogSink>) -> fmi2CallbackFunctions {
     fmi2CallbackFunctions {
         // SAFETY: the FMU calls the logger with exactly one string after the format, which
         // the supported calling conventions pass like a fixed argument (module docs).
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                FixedLogger,
-                unsafe extern "C" fn(
-                    fmi2ComponentEnvironment,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                    ...
-                ),
-            >(logger)
-        }),
+        logger: Some(unsafe { std::mem::transmute::<FixedLogger, fmi2LoggerFn>(logger) }),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,

@@ -166,8 +166,9 @@ impl Inputs<'_> {
     }
 }
 
-/// Where the model is built: everything besides parameter values.
-#[derive(Clone, Copy, Debug)]
+/// Where the model is built: everything besides parameter values. The default is no
+/// resources and an experiment from t = 0 with no stop time and no tolerance.
+#[derive(Clone, Copy, Debug, Default)]
 pub struct BuildEnv<'a> {
     /// The FMU's `resources/` directory, if the master gave a usable location.
     pub resources: Option<&'a Path>,

@@ -3,7 +3,7 @@
 //! by `tests/fmi_abi.rs`.
 
 use super::api;
-use super::logging::{LOG_CALLS, LOG_DISCARD, LOG_ERROR, LOG_EVENTS, LOG_FATAL, LOG_WARNING};
+use super::logging::LAYER_CATEGORIES;
 use super::master::LogSink as Sink;
 use super::model::*;
 use super::types::*;
@@ -97,14 +97,7 @@ pub(crate) static TEST_INFO: ModelInfo = ModelInfo {
     guid: "{00000000-0000-0000-0000-000000000001}",
     xml_guid: "{00000000-0000-0000-0000-000000000001}",
     max_output_derivative_order: 1,
-    log_categories: &[
-        LOG_EVENTS,
-        LOG_WARNING,
-        LOG_DISCARD,
-        LOG_ERROR,
-        LOG_FATAL,
-        LOG_CALLS,
-    ],
+    log_categories: &LAYER_CATEGORIES,
     variables: &TEST_VARIABLES,
     variable_index: test_variable_index,
 };

@@ -304,18 +304,12 @@ mod tests {
     use crate::gear::eccentric_mass::UnbalanceModel;
     use crate::gear::mesh_stiffness::MeshModel;
 
-    fn env() -> BuildEnv<'static> {
-        BuildEnv {
-            resources: None,
-            start_time: 0.0,
-            stop_time: None,
-            tolerance: None,
-        }
-    }
-
     fn stepped_model() -> RotorFmu {
-        let mut m =
-            RotorFmu::build(&ParameterValues::from_start_values(&MODEL_INFO), &env()).unwrap();
+        let mut m = RotorFmu::build(
+            &ParameterValues::from_start_values(&MODEL_INFO),
+            &BuildEnv::default(),
+        )
+        .unwrap();
         let items = [
             crate::fmi::Input {
                 vr: VR_INPUT_TORQUE,
@@ -409,7 +403,7 @@ mod tests {
         let mut p = ParameterValues::from_start_values(&MODEL_INFO);
         p.set(VR_INPUT_TORQUE, crate::fmi::Value::Real(0.0));
         p.set(VR_UNBALANCE_MODEL, crate::fmi::Value::Integer(0));
-        let mut m = RotorFmu::build(&p, &env()).unwrap();
+        let mut m = RotorFmu::build(&p, &BuildEnv::default()).unwrap();
         assert_eq!(m.real(VR_STRESS_UNIFIED_MAX), 0.0);
         assert_eq!(m.real(VR_STRESS_SAFETY_FACTOR), SAFETY_FACTOR_CAP);
     }

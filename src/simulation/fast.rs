@@ -11,13 +11,12 @@
 use super::cache::FactorCache;
 use super::dense::newmark_dense;
 use super::driver::{FastStep, fast_step, gyro_fixed_point};
-use super::varying::{VaryingContext, varying_terms};
+use super::varying::{Varying, VaryingContext};
 use super::{SimState, SolverKind, StepContext, StepError, System};
 use crate::dof;
 use crate::gear::eccentric_mass::UnbalanceModel;
 use crate::solver::banded::{BlockBand, BlockBandLu};
 use crate::solver::newmark::NewmarkConstants;
-use crate::solver::woodbury::woodbury_coefficients;
 
 /// The full finite-element model's solver: its factorizations and work vectors.
 #[derive(Debug, Clone)]
@@ -51,13 +50,8 @@ struct Work {
     vt: Vec<f64>,
     /// The load, then the next q̈.
     rhs: Vec<f64>,
-    s: Vec<f64>,
-    cap: Vec<f64>,
-    bty: Vec<f64>,
-    x: Vec<f64>,
-    /// Per unbalance: (θ̃x, ṽθx, θx now) in, the load on (x, y, z, θx) out.
-    ecc_state: Vec<[f64; 3]>,
-    ecc_loads: Vec<[f64; 4]>,
+    /// The time-varying terms and their Woodbury update.
+    varying: Varying,
     /// The load at the factorization's speed and the next iterate of the gyroscopic
     /// correction (solver order).
     f0: Vec<f64>,
@@ -67,7 +61,7 @@ struct Work {
 impl FullPath {
     /// A solver for `n` DOF with a Woodbury basis of `rank` columns and `unbalances`
     /// eccentric masses.
-    pub(super) fn new(n: usize, rank: usize, unbalances: usize) -> Self {
+    pub(super) fn new(n: usize, rank: usize, col0: usize, unbalances: usize) -> Self {
         FullPath {
             rank,
             cache: FactorCache::new(),
@@ -75,12 +69,7 @@ impl FullPath {
                 qt: vec![0.0; n],
                 vt: vec![0.0; n],
                 rhs: vec![0.0; n],
-                s: vec![0.0; rank * rank],
-                cap: vec![0.0; rank * rank],
-                bty: vec![0.0; rank],
-                x: vec![0.0; rank],
-                ecc_state: vec![[0.0; 3]; unbalances],
-                ecc_loads: vec![[0.0; 4]; unbalances],
+                varying: Varying::new(rank, col0, unbalances),
                 f0: vec![0.0; n],
                 next: vec![0.0; n],
             },
@@ -183,11 +172,9 @@ impl FullPath {
         if r == 0 {
             return Ok(());
         }
-        let w = &mut self.work;
+        let w = &mut self.work.varying;
         basis_transpose_times(sys, v, &mut w.bty);
-        let col0 = usize::from(sys.model.mesh.is_some());
-        let pair = (&mut w.cap[..], &mut w.x[..]);
-        if !woodbury_coefficients(&w.s, &f.btz, &w.bty, pair, r, col0) {
+        if !w.coefficients(&f.btz) {
             return Err(StepError::Singular { time });
         }
         let n = v.len();
@@ -221,7 +208,6 @@ impl FastStep for FullPath {
         let (sys, st, step) = (ctx.sys, ctx.state, ctx.step);
         let (nc, next) = (&step.nc, &step.next);
         let ci = self.cache_index(sys, nc, omega_c, st.time)?;
-        let r = self.rank;
         let (dt, gamma, beta) = (nc.dt, sys.options.newmark.gamma, sys.options.newmark.beta);
         let (c_q, c_v) = (dt * dt * (0.5 - beta), dt * (1.0 - gamma));
         let (bdt2, gdt) = (beta * dt * dt, gamma * dt);
@@ -252,7 +238,7 @@ impl FastStep for FullPath {
             }
             (d, dv)
         });
-        for (e, idx) in w.ecc_state.iter_mut().zip(&k.ecc_idx) {
+        for (e, idx) in w.varying.ecc_state.iter_mut().zip(&k.ecc_idx) {
             *e = [w.qt[idx[3]], w.vt[idx[3]], st.q[idx[3]]];
         }
         let vctx = VaryingContext {
@@ -265,20 +251,13 @@ impl FastStep for FullPath {
             bdt2,
             gdt,
         };
-        let load = varying_terms(
-            &vctx,
-            mesh_pred,
-            &w.ecc_state,
-            r,
-            &mut w.s,
-            &mut w.ecc_loads,
-        );
+        let load = w.varying.fill(&vctx, mesh_pred);
         if let Some(m) = mesh {
             for (&i, &v) in k.mesh_idx.iter().zip(m.v.iter()) {
                 rhs[i] -= v * load;
             }
         }
-        for (l, idx) in w.ecc_loads.iter().zip(&k.ecc_idx) {
+        for (l, idx) in w.varying.ecc_loads.iter().zip(&k.ecc_idx) {
             for i in 0..4 {
                 rhs[idx[i]] += l[i];
             }

@@ -16,7 +16,7 @@ use nalgebra::DMatrix;
 use super::cache::FactorCache;
 use super::dense::{DenseSystem, newmark_dense};
 use super::driver::{FastStep, fast_step, gyro_fixed_point};
-use super::varying::{VaryingContext, varying_terms};
+use super::varying::{Varying, VaryingContext};
 use super::{Inputs, SimState, SolverKind, StepContext, StepError, System};
 use crate::dof::{self, global_dof};
 use crate::error::AnalysisError;
@@ -25,7 +25,6 @@ use crate::solver::banded::BlockBand;
 use crate::solver::kernels::{SubMatVec, axpy, dot};
 use crate::solver::modal_reduction::ReductionBasis;
 use crate::solver::newmark::NewmarkConstants;
-use crate::solver::woodbury::woodbury_coefficients;
 use crate::spec::RotorSpec;
 use crate::structure::modal::complex_modes;
 
@@ -80,12 +79,8 @@ struct Work {
     scaled: Vec<f64>,
     acc0: Vec<f64>,
     trial: Vec<f64>,
-    s: Vec<f64>,
-    cap: Vec<f64>,
-    bty: Vec<f64>,
-    x: Vec<f64>,
-    ecc_state: Vec<[f64; 3]>,
-    ecc_loads: Vec<[f64; 4]>,
+    /// The time-varying terms and their Woodbury update.
+    varying: Varying,
 }
 
 /// TᵀAT (r × r column-major) of a band matrix in solver order.
@@ -192,12 +187,7 @@ impl ReducedPath {
                 scaled: vec![0.0; r],
                 acc0: vec![0.0; r],
                 trial: vec![0.0; r],
-                s: vec![0.0; rank * rank],
-                cap: vec![0.0; rank * rank],
-                bty: vec![0.0; rank],
-                x: vec![0.0; rank],
-                ecc_state: vec![[0.0; 3]; nu],
-                ecc_loads: vec![[0.0; 4]; nu],
+                varying: Varying::new(rank, usize::from(mesh_col.is_some()), nu),
             },
             basis,
             r,
@@ -542,14 +532,12 @@ impl ReducedPath {
             return Ok(());
         }
         let r = self.r;
-        let w = &mut self.work;
+        let w = &mut self.work.varying;
         for (k, &ck) in self.wb.iter().enumerate() {
             w.bty[k] = dot(&self.loads[ck * r..(ck + 1) * r], y);
         }
-        let col0 = usize::from(self.mesh_col.is_some());
         let cache = self.cache.get(ci);
-        let pair = (&mut w.cap[..], &mut w.x[..]);
-        if !woodbury_coefficients(&w.s, &cache.btz, &w.bty, pair, rank, col0) {
+        if !w.coefficients(&cache.btz) {
             return Err(StepError::Singular { time });
         }
         pulp::Arch::new().dispatch(SubMatVec {
@@ -586,7 +574,7 @@ impl FastStep for ReducedPath {
         let mesh_pred = self
             .mesh_col
             .map_or((0.0, 0.0), |l| (dot(load(l), &w.qt), dot(load(l), &w.vt)));
-        for (u, e) in w.ecc_state.iter_mut().enumerate() {
+        for (u, e) in w.varying.ecc_state.iter_mut().enumerate() {
             let row = load(self.ecc_col + 4 * u + 3);
             *e = [dot(row, &w.qt), dot(row, &w.vt), dot(row, eta)];
         }
@@ -600,15 +588,7 @@ impl FastStep for ReducedPath {
             bdt2,
             gdt,
         };
-        let rank = self.wb.len();
-        let mesh_load = varying_terms(
-            &vctx,
-            mesh_pred,
-            &w.ecc_state,
-            rank,
-            &mut w.s,
-            &mut w.ecc_loads,
-        );
+        let mesh_load = w.varying.fill(&vctx, mesh_pred);
         // y0 = P g − A η̃ − B ṽ = −[A | B | P·loads]·[η̃, ṽ, −g].
         let (cq, cg) = w.coef.split_at_mut(2 * r);
         cq[..r].copy_from_slice(&w.qt);
@@ -618,7 +598,7 @@ impl FastStep for ReducedPath {
         if let Some(l) = self.mesh_col {
             cg[l] = mesh_load;
         }
-        for (u, l) in w.ecc_loads.iter().enumerate() {
+        for (u, l) in w.varying.ecc_loads.iter().enumerate() {
             for (c, v) in cg[self.ecc_col + 4 * u..self.ecc_col + 4 * u + 4]
                 .iter_mut()
                 .zip(l)

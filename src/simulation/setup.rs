@@ -141,7 +141,10 @@ impl Simulation {
                     dynamic,
                 )))
             }
-            None => Path::Full(Box::new(FullPath::new(n, rank, unbalances.len()))),
+            None => {
+                let col0 = usize::from(model.mesh.is_some());
+                Path::Full(Box::new(FullPath::new(n, rank, col0, unbalances.len())))
+            }
         };
         let (full_n, modal_n) = match &path {
             Path::Reduced(red) => (0, 3 * red.size()),

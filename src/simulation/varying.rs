@@ -9,6 +9,7 @@ use super::Inputs;
 use crate::dof::{self, global_dof};
 use crate::gear::eccentric_mass::{EccentricMass, UnbalanceModel};
 use crate::gear::mesh::GearMesh;
+use crate::solver::woodbury::woodbury_coefficients;
 
 /// An unbalance on a gear node.
 #[derive(Debug, Clone, Copy)]
@@ -122,4 +123,50 @@ pub(super) fn varying_terms(
         }
     }
     load
+}
+
+/// The step's time-varying terms and their Woodbury update, the same for both fast paths:
+/// S (rank × rank), Bᵀy, the capacitance matrix and its solution, and per unbalance the
+/// state in ([θ̃x, ṽθx, θx now]) and the load out (on x, y, z, θx).
+#[derive(Debug, Clone)]
+pub(super) struct Varying {
+    rank: usize,
+    col0: usize,
+    s: Vec<f64>,
+    pub bty: Vec<f64>,
+    cap: Vec<f64>,
+    pub x: Vec<f64>,
+    pub ecc_state: Vec<[f64; 3]>,
+    pub ecc_loads: Vec<[f64; 4]>,
+}
+
+impl Varying {
+    /// Work for a basis of `rank` columns, the first `col0` of them the mesh's, and
+    /// `unbalances` eccentric masses.
+    pub fn new(rank: usize, col0: usize, unbalances: usize) -> Self {
+        Varying {
+            rank,
+            col0,
+            s: vec![0.0; rank * rank],
+            bty: vec![0.0; rank],
+            cap: vec![0.0; rank * rank],
+            x: vec![0.0; rank],
+            ecc_state: vec![[0.0; 3]; unbalances],
+            ecc_loads: vec![[0.0; 4]; unbalances],
+        }
+    }
+
+    /// S and the eccentric loads of the step from `ecc_state` ([`varying_terms`]); the
+    /// mesh load for the predictors `mesh_pred`.
+    pub fn fill(&mut self, ctx: &VaryingContext<'_>, mesh_pred: (f64, f64)) -> f64 {
+        let (s, loads) = (&mut self.s, &mut self.ecc_loads);
+        varying_terms(ctx, mesh_pred, &self.ecc_state, self.rank, s, loads)
+    }
+
+    /// x = (I + S BᵀZ)⁻¹ S (Bᵀy) from `bty` and the factorization's `btz`; `false` if the
+    /// capacitance matrix is singular.
+    pub fn coefficients(&mut self, btz: &[f64]) -> bool {
+        let pair = (&mut self.cap[..], &mut self.x[..]);
+        woodbury_coefficients(&self.s, btz, &self.bty, pair, self.rank, self.col0)
+    }
 }

@@ -135,12 +135,7 @@ mod tests {
     #[test]
     fn builds_at_rest_from_the_start_values() {
         let p = ParameterValues::from_start_values(&MODEL_INFO);
-        let env = BuildEnv {
-            resources: None,
-            start_time: 0.0,
-            stop_time: None,
-            tolerance: None,
-        };
+        let env = BuildEnv::default();
         let mut m = DcMotorFmu::build(&p, &env).unwrap();
         assert_eq!(m.real(VR_SPEED), 0.0);
         assert_eq!(m.real(VR_TORQUE), 0.0);
