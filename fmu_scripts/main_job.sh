@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's "main job": the paper's case. Builds the library and the FMU, writes the
+# The main job of the README's set-up: the paper's case. Builds the library and the FMU, writes the
 # structural summary (out/summary.md: geometry, mesh stiffness, natural frequencies,
 # static and dynamic stresses) and runs the FMU through fmpy for the paper's figures and
 # out/paper_summary.md (python -m fmu_scripts.paper_case: four 8 s runs, steady values over

@@ -6,7 +6,7 @@
 (from the repository root).
 
 A study is a YAML (or JSON) file: parameters with ranges or distributions, the design
-(grid or random samples), the horizon and the summaries (see README "Parameter studies").
+(grid or random samples), the horizon and the summaries (see docs/studies.md#parameter-studies).
 Each case runs one FMU instance through FMPy inside a Dask task (a LocalCluster with one
 single-threaded worker per core unless --scheduler is given); the FMU file itself is
 scattered to the workers and, on an existing cluster, this package is uploaded to them as
@@ -223,7 +223,7 @@ def _dyn(x):
 
 
 def summarize(res, study_settings, values, mesh_frequency):
-    """The summary columns of one case (README "Parameter studies") over t >= settle: res
+    """The summary columns of one case (docs/studies.md#results) over t >= settle: res
     is fmpy's result, values the case's start values, mesh_frequency [Hz] the FMU's."""
     t = res["time"]
     steady = t >= study_settings["settle"] - 1e-12

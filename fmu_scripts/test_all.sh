@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The project's one test command (README: "Run all tests"): every Rust test of the main
+# The project's one test command (the README's set-up, docs/testing.md): every Rust test of the main
 # package and of the DC motor package (fmu_scripts/dc_motor), then the FMPy tests of both
 # packaged FMUs and of their co-simulation (fmu_scripts/test_python.sh: venv, FMU builds,
 # pytest).

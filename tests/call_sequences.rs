@@ -265,7 +265,7 @@ impl Model {
     }
 }
 
-/// The communication-point tolerance the FMU documents (README "Guarantees").
+/// The communication-point tolerance the FMU documents (docs/fmu.md#guarantees).
 fn same_time(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
 }

@@ -1,5 +1,5 @@
 //! The fuzz targets of `tests/fuzz` (cargo-fuzz/libFuzzer, run for minutes outside CI; see
-//! README "Guarantees") driven in-process by a small deterministic mutation fuzzer, so
+//! docs/fmu.md#guarantees) driven in-process by a small deterministic mutation fuzzer, so
 //! that every `cargo test` runs thousands of mutated serialized states and JSON rotor
 //! specifications: bit flips, byte overwrites with boundary values, truncations,
 //! insertions, duplications and splices of the seeds (the committed corpus and freshly

@@ -2,7 +2,7 @@
 //! from modelDescription.xml, the rule for each from the physics), eight instances on eight
 //! threads against the same instances one after another, long runs, the divergence path,
 //! refused huge steps, loading and unloading the library, and the instantiate → free cycles
-//! that `valgrind` checks for leaks (README "Guarantees").
+//! that `valgrind` checks for leaks (docs/fmu.md#guarantees).
 
 #![cfg(feature = "fmi")]
 #![allow(non_upper_case_globals, clippy::type_complexity)]
@@ -527,8 +527,8 @@ fn long_seconds() -> f64 {
 
 /// 20 s of the paper case stay bounded: no second's amplitude exceeds the first's by 10 %.
 /// With `unbalance.paper_faithful` = 1 the paper's K_u(θx, θx) = +m e² Θ̇² is a positive
-/// torsional stiffness here (≈ 2 × 0.2 × 0.02² × 1047² ≈ 175 N·m/rad beside the load
-/// coupling's 1e5 N·m/rad): the paper's growing torsional mode does not appear, and the
+/// torsional stiffness on each gear here (0.2 × 0.02² × 1047² ≈ 88 N·m/rad on gear 1,
+/// ≈ 7 N·m/rad on gear 2 turning at Ω·z1/z2, beside the load coupling's 1e5 N·m/rad): the paper's growing torsional mode does not appear, and the
 /// run stays bounded too (measured; the test asserts it).
 #[test]
 fn twenty_seconds_of_the_paper_case_stay_bounded_with_and_without_the_paper_term() {
@@ -665,7 +665,7 @@ fn loading_and_unloading_the_library_repeatedly_is_safe() {
     std::fs::remove_file(&copy).ok();
 }
 
-/// The cycle valgrind checks (README "Guarantees"): instantiate → initialize → step →
+/// The cycle valgrind checks (docs/fmu.md#guarantees): instantiate → initialize → step →
 /// get/serialize/deserialize/set/free the state → free, `HGR_LEAK_CYCLES` times (default
 /// 20). Under valgrind:
 /// `valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1

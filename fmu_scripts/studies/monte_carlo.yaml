@@ -1,5 +1,5 @@
 # Monte Carlo at 10,000 rpm: unbalance and bearing stiffness scatter, 32 samples.
-# Run: .venv/bin/python fmu_scripts/sweep.py fmu_scripts/studies/monte_carlo.yaml
+# Run: .venv/bin/python -m fmu_scripts.sweep fmu_scripts/studies/monte_carlo.yaml
 name: monte_carlo
 design: random            # random: `samples` draws of every parameter (seeded)
 samples: 32

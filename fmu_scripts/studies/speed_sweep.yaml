@@ -1,5 +1,5 @@
 # Speed sweep of the paper case: 48 speeds, 1,000-12,000 rpm, constant 126 N.m.
-# Run: .venv/bin/python fmu_scripts/sweep.py fmu_scripts/studies/speed_sweep.yaml
+# Run: .venv/bin/python -m fmu_scripts.sweep fmu_scripts/studies/speed_sweep.yaml
 name: speed_sweep
 design: grid              # grid: Cartesian product of the parameters' value lists
 horizon: 0.3              # simulated time per case [s]

@@ -1,6 +1,6 @@
 //! The paper case's structural summary: natural frequencies of each shaft alone and of both
 //! shafts together (no mesh) at rest and at 10,000 rpm, with mode kinds and whirl.
-//! Writes `out/structural_summary.md` and prints it.
+//! Writes `out/summary.md` and prints it.
 
 use std::fmt::Write as _;
 
