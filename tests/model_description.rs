@@ -7,8 +7,8 @@
 
 use helical_gear_rotor::fmi::{docs, guid};
 use helical_gear_rotor::rotor_fmu::variables::{
-    Causality, GUID, MODEL_IDENTIFIER, MODEL_INFO, VARIABLES, VarType, Variability, XML_GUID,
-    variable_by_name,
+    Causality, DOCS_INTRO, GUID, MODEL_IDENTIFIER, MODEL_INFO, VARIABLES, VarType, Variability,
+    XML_GUID, variable_by_name,
 };
 
 fn xml() -> String {
@@ -57,7 +57,7 @@ fn docs_variables_md_is_generated_from_the_xml() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/variables.md");
     let written = std::fs::read_to_string(path).unwrap_or_default();
     assert!(
-        written == docs::markdown(&MODEL_INFO),
+        written == docs::markdown(&MODEL_INFO, DOCS_INTRO),
         "docs/variables.md is stale: run `bash fmu_scripts/regenerate.sh`"
     );
 }

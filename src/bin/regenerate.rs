@@ -5,7 +5,7 @@
 //! fail, naming this command, while either is stale.
 
 use helical_gear_rotor::fmi::{docs, guid};
-use helical_gear_rotor::rotor_fmu::variables::MODEL_INFO;
+use helical_gear_rotor::rotor_fmu::variables::{DOCS_INTRO, MODEL_INFO};
 
 fn fail(msg: String) -> ! {
     eprintln!("regenerate: {msg}");
@@ -35,7 +35,7 @@ fn main() {
         );
     }
     let doc = root.join("docs/variables.md");
-    std::fs::write(&doc, docs::markdown(&MODEL_INFO))
+    std::fs::write(&doc, docs::markdown(&MODEL_INFO, DOCS_INTRO))
         .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", doc.display())));
     println!("wrote {}", doc.display());
 }

@@ -1,7 +1,7 @@
 //! Documentation generated from an FMU's variable table (its modelDescription.xml): the
 //! packaged `documentation/index.html` and the Markdown variable reference of the
-//! repository (`docs/variables.md` for the rotor, written by `cargo run --bin regenerate`
-//! and checked by a test).
+//! repository (each FMU's own file, written by its regenerate command and checked by a
+//! test).
 
 use super::variables::{Causality, ModelInfo, Start, VariableInfo};
 
@@ -69,14 +69,11 @@ serialize its state and interpolates inputs (first derivatives).</p>
 }
 
 /// The Markdown reference of `info`'s variables, grouped by causality (inputs, outputs,
-/// calculated parameters, parameters), in modelDescription order within a group.
-pub fn markdown(info: &ModelInfo) -> String {
+/// calculated parameters, parameters), in modelDescription order within a group, after a
+/// title and `intro` (how the file is made, units).
+pub fn markdown(info: &ModelInfo, intro: &str) -> String {
     let mut out = format!(
-        "# {} variables\n\n\
-         Generated from `modelDescription/modelDescription.xml` by `cargo run --bin regenerate` \
-         (`bash fmu_scripts/regenerate.sh`); do not edit: a test fails when this file is stale.\n\n\
-         modelIdentifier `{}`, GUID `{}`, {} variables. Units: SI, speeds in rpm, angles of the \
-         gear parameters in degrees.\n",
+        "# {} variables\n\n{intro}\n\nmodelIdentifier `{}`, GUID `{}`, {} variables.\n",
         info.model_name,
         info.model_identifier,
         info.guid,

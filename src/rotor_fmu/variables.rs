@@ -6,6 +6,12 @@ pub use crate::fmi::variables::{Causality, ModelInfo, Start, VarType, Variabilit
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 
+/// The introduction of `docs/variables.md` (`fmi::docs::markdown`).
+pub const DOCS_INTRO: &str = "Generated from `modelDescription/modelDescription.xml` by \
+     `bash fmu_scripts/regenerate.sh` (`cargo run --release --bin regenerate`); do not edit: \
+     a test fails when this file is stale. Units: SI, speeds in rpm, the gear's helix and \
+     pressure angles in degrees.";
+
 /// The rotor's table entry of value reference `vr`, if it exists.
 pub fn variable(vr: u32) -> Option<&'static VariableInfo> {
     MODEL_INFO.variable(vr)

@@ -241,16 +241,7 @@ impl FastStep for FullPath {
         for (e, idx) in w.varying.ecc_state.iter_mut().zip(&k.ecc_idx) {
             *e = [w.qt[idx[3]], w.vt[idx[3]], st.q[idx[3]]];
         }
-        let vctx = VaryingContext {
-            mesh,
-            unbalances: &sys.unbalances,
-            model: sys.options.unbalance_model,
-            paper_faithful: sys.options.paper_faithful,
-            angle: step.angle,
-            next,
-            bdt2,
-            gdt,
-        };
+        let vctx = VaryingContext::of(ctx, bdt2, gdt);
         let load = w.varying.fill(&vctx, mesh_pred);
         if let Some(m) = mesh {
             for (&i, &v) in k.mesh_idx.iter().zip(m.v.iter()) {

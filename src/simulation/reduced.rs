@@ -578,16 +578,7 @@ impl FastStep for ReducedPath {
             let row = load(self.ecc_col + 4 * u + 3);
             *e = [dot(row, &w.qt), dot(row, &w.vt), dot(row, eta)];
         }
-        let vctx = VaryingContext {
-            mesh: sys.model.mesh.as_ref(),
-            unbalances: &sys.unbalances,
-            model: sys.options.unbalance_model,
-            paper_faithful: sys.options.paper_faithful,
-            angle: step.angle,
-            next,
-            bdt2,
-            gdt,
-        };
+        let vctx = VaryingContext::of(ctx, bdt2, gdt);
         let mesh_load = w.varying.fill(&vctx, mesh_pred);
         // y0 = P g − A η̃ − B ṽ = −[A | B | P·loads]·[η̃, ṽ, −g].
         let (cq, cg) = w.coef.split_at_mut(2 * r);

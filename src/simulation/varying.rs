@@ -5,7 +5,7 @@
 //! 3 × 3 eccentric blocks): a rank ≤ 7 update of the constant factorization, the same for
 //! the full and the reduced paths (docs/model.md#fast-solver).
 
-use super::Inputs;
+use super::{Inputs, StepContext};
 use crate::dof::{self, global_dof};
 use crate::gear::eccentric_mass::{EccentricMass, UnbalanceModel};
 use crate::gear::mesh::GearMesh;
@@ -66,6 +66,24 @@ pub(super) struct VaryingContext<'a> {
     /// βΔt², γΔt.
     pub bdt2: f64,
     pub gdt: f64,
+}
+
+impl<'a> VaryingContext<'a> {
+    /// The context of a step with βΔt² = `bdt2` and γΔt = `gdt`: the model's mesh and
+    /// unbalances, the eccentric model, the driver angle and inputs at t_{n+1}.
+    pub fn of(ctx: &StepContext<'a>, bdt2: f64, gdt: f64) -> Self {
+        let (sys, step) = (ctx.sys, ctx.step);
+        VaryingContext {
+            mesh: sys.model.mesh.as_ref(),
+            unbalances: &sys.unbalances,
+            model: sys.options.unbalance_model,
+            paper_faithful: sys.options.paper_faithful,
+            angle: step.angle,
+            next: &step.next,
+            bdt2,
+            gdt,
+        }
+    }
 }
 
 /// The time-varying terms at t_{n+1}, shared by the full and the reduced fast paths: fills
