@@ -91,7 +91,7 @@ impl<'a> VaryingContext<'a> {
 /// `ecc_state[g]` = (θ̃x, ṽθx, θx now) of unbalance g, its load on (x, y, z, θx):
 /// F_u − ΔC ṽ − ΔK (q̃ − twist). Returns the mesh load k_n d̃ + c_n ḋ̃ for
 /// `mesh_pred` = (vᵀq̃, vᵀṽ), to be applied as −v·load.
-pub(super) fn varying_terms(
+fn varying_terms(
     ctx: &VaryingContext<'_>,
     mesh_pred: (f64, f64),
     ecc_state: &[[f64; 3]],
