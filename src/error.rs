@@ -37,6 +37,8 @@ pub enum Field {
     Unbalance { index: usize, name: &'static str },
     /// `drive_node`.
     DriveNode,
+    /// `drive.<name>`.
+    Drive { name: &'static str },
     /// `gear_pair.<name>` (`gears` for the tooth geometry).
     GearPair { name: &'static str },
 }
@@ -58,6 +60,7 @@ impl fmt::Display for Field {
             Field::LoadCoupling { name } => write!(f, "load_coupling.{name}"),
             Field::Unbalance { index, name } => write!(f, "unbalances[{index}].{name}"),
             Field::DriveNode => f.write_str("drive_node"),
+            Field::Drive { name } => write!(f, "drive.{name}"),
             Field::GearPair { name } => write!(f, "gear_pair.{name}"),
         }
     }

@@ -162,6 +162,74 @@ pub struct LoadCouplingSpec {
     pub damping: f64,
 }
 
+/// How the train is driven and loaded (docs/model.md#drive-modes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DriveMode {
+    /// The speed is prescribed (the driver speed input); the load coupling ties the last
+    /// node to a dynamometer turning at the driven speed. The paper's set-up.
+    #[default]
+    Dynamometer,
+    /// The drive torque and the load torque act on a free train: its rotation is a state.
+    Torque,
+    /// A speed source drives the drive node through the drive coupling; the load torque
+    /// acts at the load node.
+    Speed,
+}
+
+impl DriveMode {
+    /// The integer codes in words (the FMU's `drive.mode` description quotes them).
+    pub const CODES: &'static str = "0 dynamometer, 1 torque-driven, 2 speed-driven";
+
+    /// The integer code of the mode ([`Self::CODES`]).
+    pub fn code(self) -> i64 {
+        match self {
+            DriveMode::Dynamometer => 0,
+            DriveMode::Torque => 1,
+            DriveMode::Speed => 2,
+        }
+    }
+
+    /// The mode of an integer code ([`Self::CODES`]).
+    pub fn from_code(code: i64) -> Option<Self> {
+        match code {
+            0 => Some(DriveMode::Dynamometer),
+            1 => Some(DriveMode::Torque),
+            2 => Some(DriveMode::Speed),
+            _ => None,
+        }
+    }
+}
+
+/// The drive and the driven machine: the mode, the drive coupling of the speed-driven mode
+/// (a torsional spring–damper from the drive node to the speed source) and the driven
+/// machine's inertia at the load node (the load coupling's node).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DriveSpec {
+    pub mode: DriveMode,
+    /// Drive coupling stiffness \[N·m/rad\] (speed-driven mode).
+    pub stiffness: f64,
+    /// Drive coupling damping \[N·m·s/rad\] (speed-driven mode).
+    pub damping: f64,
+    /// Inertia of the driven machine at the load node \[kg·m²\] (every mode).
+    pub load_inertia: f64,
+}
+
+impl Default for DriveSpec {
+    /// The dynamometer; a speed-driven drive coupling of 1e7 N·m/rad, undamped (its mode
+    /// against the drive node's own inertia lies far above the mesh frequency); no load
+    /// inertia.
+    fn default() -> Self {
+        DriveSpec {
+            mode: DriveMode::Dynamometer,
+            stiffness: 1e7,
+            damping: 0.0,
+            load_inertia: 0.0,
+        }
+    }
+}
+
 /// An eccentric (unbalance) point mass on a gear node (paper Section 2.2).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -199,6 +267,9 @@ pub struct RotorSpec {
     /// Eccentric masses on the gears.
     #[serde(default)]
     pub unbalances: Vec<UnbalanceSpec>,
+    /// The drive mode, the drive coupling and the load inertia.
+    #[serde(default)]
+    pub drive: DriveSpec,
 }
 
 /// The helical gear pair: where the gears sit, their geometry and the mesh model.
@@ -331,6 +402,8 @@ pub struct StageParams {
     /// Load coupling [N·m/rad, N·m·s/rad].
     pub load_stiffness: f64,
     pub load_damping: f64,
+    /// The drive mode, drive coupling and load inertia.
+    pub drive: DriveSpec,
 }
 
 impl StageParams {
@@ -371,6 +444,7 @@ impl StageParams {
             unbalance2: unbalance,
             load_stiffness: 1e5,
             load_damping: 0.0,
+            drive: DriveSpec::default(),
         }
     }
 }
@@ -430,6 +504,7 @@ impl RotorSpec {
                 ..p.gear_pair.clone()
             }),
             unbalances: vec![unbalance(g1, &p.unbalance1), unbalance(g2, &p.unbalance2)],
+            drive: p.drive,
         }
     }
 
@@ -514,6 +589,7 @@ impl RotorSpec {
                     ..u.clone()
                 })
                 .collect(),
+            drive: DriveSpec::default(),
         }
     }
 
@@ -581,6 +657,33 @@ impl RotorSpec {
             check(at("phase"), u.phase, Rule::Finite)?;
         }
         check_node(Field::DriveNode, self.drive_node)?;
+        let d = &self.drive;
+        check(
+            Field::Drive {
+                name: "load_inertia",
+            },
+            d.load_inertia,
+            Rule::NonNegative,
+        )?;
+        if d.mode == DriveMode::Speed {
+            check(
+                Field::Drive { name: "stiffness" },
+                d.stiffness,
+                Rule::Positive,
+            )?;
+            check(
+                Field::Drive { name: "damping" },
+                d.damping,
+                Rule::NonNegative,
+            )?;
+        }
+        if d.mode != DriveMode::Dynamometer && self.load_coupling.is_none() {
+            return Err(SpecError::invalid(
+                Field::Drive { name: "mode" },
+                d.mode.code() as f64,
+                "the torque- and speed-driven modes need a load node (load_coupling.node)",
+            ));
+        }
         if let Some(g) = &self.gear_pair {
             let at = |name| Field::GearPair { name };
             check_node(at("gear1_node"), g.gear1_node)?;

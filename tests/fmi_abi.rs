@@ -755,6 +755,7 @@ fn do_steps_equal_driving_the_simulation_directly() {
             speed: 10_000.0 * RPM,
             torque_rate: rate,
             speed_rate: 0.0,
+            ..Inputs::default()
         })
         .unwrap();
         t += h;

@@ -37,6 +37,7 @@ fn single_shaft(
         drive_node: 1,
         gear_pair: None,
         unbalances: vec![],
+        drive: Default::default(),
     }
 }
 

@@ -68,6 +68,7 @@ fn reduced_fast_step_equals_its_dense_reference() {
             speed: (10_000.0 - 2.0e4 * t) * RPM,
             torque_rate: 12.6 * w * (w * t).cos(),
             speed_rate: -2.0e4 * RPM,
+            ..Inputs::default()
         };
         fast.set_inputs(inputs).unwrap();
         dense.set_inputs(inputs).unwrap();

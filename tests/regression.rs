@@ -16,7 +16,9 @@ use support::*;
 /// Hashes recorded on x86-64 with AVX2 + FMA, without AVX-512.
 const PAPER_CASE_RIPPLE: u64 = 0x0072_5865_1a4a_9104;
 const REDUCED_RIPPLE: u64 = 0x70ab_01e3_9885_0d11;
-const SPEED_RAMP: u64 = 0x4584_0d70_10b1_dea8;
+/// Re-recorded when the frame's inertial load −Ω̇ M_s u entered the force vector
+/// (docs/model.md#drive-modes): a speed ramp now loads the whole train.
+const SPEED_RAMP: u64 = 0x12a2_8689_389f_6e37;
 
 /// FNV-1a 64 over little-endian f64 bits.
 fn hash(values: impl IntoIterator<Item = f64>) -> u64 {

@@ -307,6 +307,7 @@ fn hollow_shaft_has_inner_surface_points() {
         drive_node: 1,
         gear_pair: None,
         unbalances: vec![],
+        drive: Default::default(),
     };
     let model = RotorModel::new(&spec).unwrap();
     let mut f = vec![0.0; model.dof_count()];

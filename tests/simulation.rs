@@ -45,6 +45,7 @@ fn fast_path_equals_dense_reference() {
                 speed,
                 torque_rate: 12.6 * w * (w * t).cos(),
                 speed_rate: 0.0,
+                ..Inputs::default()
             })
             .unwrap();
             s.advance_to(t + 10.0 * dt).unwrap();
@@ -207,6 +208,7 @@ fn slowly_applied_torque_settles_to_the_static_solution() {
         speed: 0.0,
         torque_rate: 126.0 / t_ramp,
         speed_rate: 0.0,
+        ..Inputs::default()
     })
     .unwrap();
     s.advance_to(t_ramp).unwrap();
@@ -215,6 +217,7 @@ fn slowly_applied_torque_settles_to_the_static_solution() {
         speed: 0.0,
         torque_rate: 0.0,
         speed_rate: 0.0,
+        ..Inputs::default()
     })
     .unwrap();
     s.advance_to(4.0).unwrap();
@@ -284,6 +287,7 @@ fn gear_y(model: UnbalanceModel, ripple: f64, t0: f64, t1: f64, every: usize) ->
             speed: 10_000.0 * RPM,
             torque_rate: ripple * w * (w * t).cos(),
             speed_rate: 0.0,
+            ..Inputs::default()
         })
         .unwrap();
         t += h;
@@ -418,7 +422,8 @@ fn divergence_is_reported_and_the_state_kept() {
             torque: f64::INFINITY,
             speed: 0.0,
             torque_rate: 0.0,
-            speed_rate: 0.0
+            speed_rate: 0.0,
+            ..Inputs::default()
         })
         .is_err()
     );
@@ -466,6 +471,7 @@ fn a_speed_ramp_reuses_the_factorization_and_equals_the_dense_reference() {
             speed: 10_000.0 * RPM,
             torque_rate: 0.0,
             speed_rate: -20_000.0 * RPM,
+            ..Inputs::default()
         })
         .unwrap();
         s.advance_to(2000.0 * dt).unwrap();

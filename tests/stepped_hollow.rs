@@ -35,6 +35,7 @@ fn pinned(elements: Vec<ElementSpec>) -> RotorSpec {
         drive_node: 1,
         gear_pair: None,
         unbalances: vec![],
+        drive: Default::default(),
     }
 }
 

@@ -185,6 +185,7 @@ impl FmuModel for RotorFmu {
             speed: inputs.value(VR_INPUT_SPEED) * RPM,
             torque_rate: inputs.slope(VR_INPUT_TORQUE),
             speed_rate: inputs.slope(VR_INPUT_SPEED) * RPM,
+            ..Default::default()
         };
         let fail = |sim: &Simulation, e: StepError| StepFailure {
             time: match e {

@@ -16,7 +16,7 @@ use crate::gear::mesh_stiffness::MeshModel;
 use crate::simulation::SimulationOptions;
 use crate::solver::newmark::NewmarkParams;
 use crate::spec::{
-    BearingSpec, DiskSpec, GearPairSpec, Material, RotorSpec, StageParams, UnbalanceSpec,
+    BearingSpec, DiskSpec, DriveSpec, GearPairSpec, Material, RotorSpec, StageParams, UnbalanceSpec,
 };
 use crate::strength::criteria::UstParams;
 
@@ -190,6 +190,7 @@ fn stage_from_parameters(p: &Params<'_>, nominal_torque: f64) -> Result<StagePar
         unbalance2: unbalance(VR_UNBALANCE2_MASS, VR_UNBALANCE2_ECCENTRICITY, "unbalance2")?,
         load_stiffness: p.positive(VR_LOAD_TORSIONAL_STIFFNESS, "load.torsional_stiffness")?,
         load_damping: p.non_negative(VR_LOAD_TORSIONAL_DAMPING, "load.torsional_damping")?,
+        drive: DriveSpec::default(),
     })
 }
 
@@ -215,6 +216,7 @@ fn parameters_of(field: Option<Field>) -> &'static str {
         }
         Some(Field::Unbalance { .. }) => "unbalance parameters (unbalance1.*, unbalance2.*)",
         Some(Field::LoadCoupling { .. }) => "load parameters (load.*)",
+        Some(Field::Drive { .. }) => "drive parameters (drive.*, load.inertia)",
         Some(Field::SpeedRatio { .. } | Field::DriveNode) | None => {
             "the rotor built from the parameters"
         }

@@ -126,6 +126,7 @@ pub fn decode_state(bytes: &[u8], n: usize, r: usize) -> Result<SimState, String
             speed,
             torque_rate,
             speed_rate,
+            ..Default::default()
         },
         steps,
         q: b.f64s(n, "q")?,

@@ -11,6 +11,7 @@ use crate::dof::global_dof;
 use crate::error::AnalysisError;
 use crate::gear::eccentric_mass::{DOF_THETA_X, NODE_DOFS};
 use crate::solver::newmark::NewmarkConstants;
+use crate::spec::DriveMode;
 
 /// A dense system M q̈ + C q̇ + K q = F.
 pub(super) struct DenseSystem {
@@ -29,7 +30,7 @@ impl System {
         let mut c = &self.constant.c0_dense + &self.model.gyroscopic * faer::Scale(inputs.speed);
         let mut k = self.model.stiffness.clone();
         let mut f = vec![0.0; n];
-        f[self.constant.drive_dof] += inputs.torque;
+        self.drive.add_loads(&self.drive.model, inputs, &mut f);
         if let Some(mesh) = &self.model.mesh {
             mesh.add_scaled_to(&mut k, mesh.normal_stiffness(mesh.mesh_phase(angle)));
             mesh.add_scaled_to(&mut c, mesh.damping);
@@ -66,6 +67,44 @@ impl System {
         let mut f = Mat::<f64>::zeros(n, 1);
         f[(self.constant.drive_dof, 0)] = torque;
         solve_dense(k, f)
+    }
+
+    /// The start (model order) under the initial inputs, mean mesh, no unbalance: static
+    /// equilibrium (K + k̄_n v vᵀ) q = F in the dynamometer and speed-driven modes (F with the
+    /// inertial load of the frame's acceleration); in the
+    /// torque-driven mode, whose train is free, the quasi-static state of its uniform
+    /// acceleration a = uᵀF / J0, K q = F − a M0 u, with no rigid part (uᵀM0 q = 0).
+    pub(super) fn start_solution(&self, inputs: &Inputs) -> Result<Vec<f64>, AnalysisError> {
+        if self.drive.mode != DriveMode::Torque {
+            let n = self.model.dof_count();
+            let k = &self.model.stiffness + self.model.mean_mesh_stiffness();
+            let mut f = vec![0.0; n];
+            self.drive.add_loads(&self.drive.model, inputs, &mut f);
+            return solve_dense(k, col(&f));
+        }
+        let k = &self.model.stiffness + self.model.mean_mesh_stiffness();
+        let n = k.nrows();
+        let mut f = vec![0.0; n];
+        let inputs = Inputs {
+            speed_rate: 0.0,
+            ..*inputs
+        };
+        self.drive.add_loads(&self.drive.model, &inputs, &mut f);
+        let a = self.drive.rigid_load(&inputs) / self.drive.inertia;
+        let mut bordered = Mat::<f64>::zeros(n + 1, n + 1);
+        bordered.as_mut().submatrix_mut(0, 0, n, n).copy_from(&k);
+        let mut rhs = Mat::<f64>::zeros(n + 1, 1);
+        for (i, &fi) in f.iter().enumerate() {
+            rhs[(i, 0)] = fi;
+        }
+        for &(i, w) in &self.drive.model.m0_u {
+            bordered[(i, n)] = w;
+            bordered[(n, i)] = w;
+            rhs[(i, 0)] -= a * w;
+        }
+        let mut q = solve_dense(bordered, rhs)?;
+        q.truncate(n);
+        Ok(q)
     }
 }
 

@@ -225,7 +225,7 @@ impl FastStep for FullPath {
             *vt = qd + c_v * qdd;
             *f = 0.0;
         }
-        rhs[k.iperm[k.drive_dof]] += next.torque;
+        sys.drive.add_loads(&sys.drive.solver, next, rhs);
         let f = self.cache.get(ci);
         BlockBand::sub_mul2(&k.k0, &f.c_eff, &w.qt, &w.vt, rhs);
         // S(t) and the time-varying parts of K and C in the load.

@@ -28,12 +28,14 @@ use crate::gear::mesh::GearMesh;
 use crate::solver::banded::BlockLayout;
 use crate::solver::modal_reduction::ReductionBasis;
 use crate::solver::newmark::{NewmarkConstants, NewmarkParams};
+use crate::spec::DriveMode;
 use crate::structure::RotorModel;
 use crate::structure::rayleigh::Rayleigh;
 
 mod cache;
 mod constant;
 mod dense;
+mod drive;
 mod driver;
 mod fast;
 mod outputs;
@@ -42,6 +44,7 @@ mod setup;
 mod varying;
 
 use constant::{Constant, permute};
+use drive::Drive;
 use fast::FullPath;
 pub use outputs::Outputs;
 use reduced::ReducedPath;
@@ -111,17 +114,29 @@ impl Default for SimulationOptions {
     }
 }
 
-/// Inputs at the state's time, with their rates for ramping within a step.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// Inputs at the state's time, with their rates for ramping within a step
+/// (docs/model.md#drive-modes).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
-    /// Drive torque at the drive node [N·m].
+    /// Drive torque at the drive node \[N·m\] (dynamometer and torque-driven modes).
     pub torque: f64,
-    /// Driver speed Ω [rad/s].
+    /// Speed Ω of the rotating frame, the driver's nominal speed \[rad/s\]: the speed input
+    /// in the dynamometer and speed-driven modes; a state of the torque-driven mode (its
+    /// start value is the initial speed, later values set are ignored).
     pub speed: f64,
-    /// dT/dt [N·m/s].
+    /// dT/dt \[N·m/s\].
     pub torque_rate: f64,
-    /// dΩ/dt [rad/s²] (also the nominal angular acceleration of the eccentric element).
+    /// dΩ/dt \[rad/s²\]: the frame's angular acceleration, whose inertial loads act on the
+    /// whole train; a state of the torque-driven mode (the train's rigid acceleration at
+    /// the last step, values set are ignored).
     pub speed_rate: f64,
+    /// Resisting torque of the driven machine at the load node, positive against forward
+    /// rotation \[N·m\] (torque- and speed-driven modes).
+    #[serde(default)]
+    pub load_torque: f64,
+    /// Its rate \[N·m/s\].
+    #[serde(default)]
+    pub load_torque_rate: f64,
 }
 
 /// The complete dynamic state (serializable for FMU state save/restore).
@@ -204,6 +219,7 @@ struct System {
     options: SimulationOptions,
     constant: Constant,
     unbalances: Vec<Unbalance>,
+    drive: Drive,
 }
 
 /// The solver that advances the state.
@@ -370,13 +386,26 @@ impl Simulation {
             inputs.speed,
             inputs.torque_rate,
             inputs.speed_rate,
+            inputs.load_torque,
+            inputs.load_torque_rate,
         ];
         if all.iter().any(|v| !v.is_finite()) {
             return Err(StepError::InvalidStep(format!(
                 "inputs must be finite: {inputs:?}"
             )));
         }
-        self.state_mut().inputs = inputs;
+        let mode = self.sys.drive.mode;
+        let st = self.state_mut();
+        st.inputs = match mode {
+            // The torque-driven train's speed and acceleration are states: the speed input
+            // is ignored.
+            DriveMode::Torque => Inputs {
+                speed: st.inputs.speed,
+                speed_rate: st.inputs.speed_rate,
+                ..inputs
+            },
+            DriveMode::Dynamometer | DriveMode::Speed => inputs,
+        };
         Ok(())
     }
 
@@ -424,6 +453,7 @@ impl Simulation {
             next: Inputs {
                 torque: inp.torque + inp.torque_rate * h,
                 speed: inp.speed + inp.speed_rate * h,
+                load_torque: inp.load_torque + inp.load_torque_rate * h,
                 ..inp
             },
             time: st.time + h,
@@ -434,16 +464,27 @@ impl Simulation {
             state: &self.state,
             step: &step,
         };
-        let gyro_speed = match &mut self.path {
+        let free = self.sys.drive.mode == DriveMode::Torque;
+        let drive = &self.sys.drive;
+        let (gyro_speed, rigid) = match &mut self.path {
             Path::Full(full) => {
                 let used = full.advance(&ctx)?;
                 full.commit(&mut self.state);
-                used
+                let st = &mut self.state;
+                let rigid = free.then(|| drive.rigid_part([&st.q, &st.qd, &st.qdd]));
+                if let Some(r) = rigid {
+                    drive.remove_rigid(r, [&mut st.q, &mut st.qd, &mut st.qdd]);
+                }
+                (used, rigid)
             }
             Path::Reduced(red) => {
                 let used = red.advance(&ctx)?;
                 red.commit(&mut self.state.modal);
-                used
+                let rigid = free.then(|| red.rigid_part(drive, &self.state.modal));
+                if let Some(r) = rigid {
+                    red.remove_rigid(r, &mut self.state.modal);
+                }
+                (used, rigid)
             }
         };
         let st = self.state_mut();
@@ -452,6 +493,12 @@ impl Simulation {
         st.driver_angle = step.angle;
         st.inputs = step.next;
         st.steps = step.number;
+        // The torque-driven frame takes over the rigid part of the step (drive.rs).
+        if let Some([delta, rate, acceleration]) = rigid {
+            st.driver_angle += delta;
+            st.inputs.speed += rate;
+            st.inputs.speed_rate += acceleration;
+        }
         Ok(())
     }
 }

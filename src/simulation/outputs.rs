@@ -1,6 +1,6 @@
 //! The quantities the FMU reports at the current state: the gear nodes' displacements and
 //! velocities, the bearing forces, the mesh stiffness, tooth force and transmission error,
-//! the load coupling's torque. With a modal reduction only the DOFs these read are formed
+//! the torques and speeds of the drive and the load (docs/model.md#drive-modes). With a modal reduction only the DOFs these read are formed
 //! from their rows of T (O(r) each), so reading outputs does not form q = T η.
 
 use serde::{Deserialize, Serialize};
@@ -8,7 +8,9 @@ use serde::{Deserialize, Serialize};
 use super::dense::col;
 use super::{Path, Simulation};
 use crate::dof::{self, global_dof};
+use crate::spec::DriveMode;
 use crate::structure::bearing::bearing_force;
+use crate::structure::drive_coupling;
 use crate::structure::load_coupling::coupling_torque;
 
 /// Outputs at the current state.
@@ -29,11 +31,20 @@ pub struct Outputs {
     pub mesh_force: f64,
     /// Dynamic transmission error δ_t \[m\].
     pub dte: f64,
-    /// Torque through the load coupling, positive in the sense of the shaft's rotation [N·m].
+    /// Torque the shaft delivers to the driven machine, positive in the sense of the
+    /// shaft's rotation \[N·m\]: the load coupling's (dynamometer mode) or the load torque
+    /// plus the load inertia's J_L·α_L (torque- and speed-driven modes).
     pub output_torque: f64,
-    /// Driver rotation angle \[rad\] and speed [rad/s].
+    /// Driver rotation angle φ \[rad\] and speed Ω [rad/s] of the rotating frame.
     pub driver_angle: f64,
     pub speed: f64,
+    /// Speed of the drive node and of the load node, nominal plus vibratory, each in the
+    /// sense of its shaft's rotation [rad/s].
+    pub drive_speed: f64,
+    pub load_speed: f64,
+    /// Torque delivered at the drive node \[N·m\]: the drive torque input (dynamometer and
+    /// torque-driven modes) or the drive coupling's (speed-driven mode).
+    pub drive_torque: f64,
 }
 
 impl Simulation {
@@ -42,12 +53,12 @@ impl Simulation {
         match &self.path {
             Path::Full(_) => {
                 let st = self.state();
-                self.outputs_of(&st.q, &st.qd)
+                self.outputs_of(&st.q, &st.qd, &st.qdd)
             }
             Path::Reduced(red) => {
                 let iperm = &self.sys.constant.iperm;
-                let (q, qd) = red.physical_at(&self.state, iperm, &self.output_dofs());
-                self.outputs_of(&q, &qd)
+                let [q, qd, qdd] = red.physical_at(&self.state, iperm, &self.output_dofs());
+                self.outputs_of(&q, &qd, &qdd)
             }
         }
     }
@@ -72,7 +83,7 @@ impl Simulation {
     }
 
     /// The model DOFs [`Self::outputs`] reads: both gear nodes, the bearings' y and z, the
-    /// load coupling's θx (the mesh DOFs are those of the gear nodes).
+    /// drive's and the load node's θx (the mesh DOFs are those of the gear nodes).
     fn output_dofs(&self) -> Vec<usize> {
         let spec = &self.sys.model.spec;
         let (n1, n2) = self.gear_nodes();
@@ -82,14 +93,15 @@ impl Simulation {
         for b in &spec.bearings {
             dofs.extend([global_dof(b.node, dof::Y), global_dof(b.node, dof::Z)]);
         }
+        dofs.push(global_dof(spec.drive_node, dof::THETA_X));
         if let Some(l) = &spec.load_coupling {
             dofs.push(global_dof(l.node, dof::THETA_X));
         }
         dofs
     }
 
-    /// Outputs from model-order q and q̇ (only the output DOFs are read).
-    fn outputs_of(&self, q: &[f64], qd: &[f64]) -> Outputs {
+    /// Outputs from model-order q, q̇ and q̈ (only the output DOFs are read).
+    fn outputs_of(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> Outputs {
         let st = &self.state;
         let node6 = |v: &[f64], node: usize| -> [f64; 6] {
             std::array::from_fn(|a| v[global_dof(node, a)])
@@ -116,12 +128,32 @@ impl Simulation {
             }
             None => (0.0, 0.0, 0.0),
         };
+        let inputs = &st.inputs;
+        let ratio = |node| spec.speed_ratio(spec.shaft_of_node(node).unwrap_or(0));
+        // Absolute speed of a node in the sense of its shaft's rotation: sgn(r)(rΩ + θ̇x).
+        let speed_of = |node| {
+            let r: f64 = ratio(node);
+            r.signum() * (r * inputs.speed + qd[global_dof(node, dof::THETA_X)])
+        };
+        let drive = &self.sys.drive;
         // In the sense of the coupled shaft's rotation: positive when it drives the load.
         let output_torque = spec.load_coupling.as_ref().map_or(0.0, |l| {
             let d = global_dof(l.node, dof::THETA_X);
-            let spin = spec.speed_ratio(spec.shaft_of_node(l.node).unwrap_or(0));
-            spin.signum() * coupling_torque(l, q[d], qd[d])
+            let r = ratio(l.node);
+            match drive.mode {
+                DriveMode::Dynamometer => r.signum() * coupling_torque(l, q[d], qd[d]),
+                DriveMode::Torque | DriveMode::Speed => {
+                    let alpha = r.signum() * (r * inputs.speed_rate + qdd[d]);
+                    inputs.load_torque + spec.drive.load_inertia * alpha
+                }
+            }
         });
+        let d = global_dof(spec.drive_node, dof::THETA_X);
+        let drive_torque = match drive_coupling(spec) {
+            // The coupling resists θx: it delivers −(k θx + c θ̇x) to the drive node.
+            Some(c) => -ratio(spec.drive_node).signum() * coupling_torque(&c, q[d], qd[d]),
+            None => inputs.torque,
+        };
         Outputs {
             time: st.time,
             gear1: node6(q, n1),
@@ -134,7 +166,13 @@ impl Simulation {
             dte,
             output_torque,
             driver_angle: st.driver_angle,
-            speed: st.inputs.speed,
+            speed: inputs.speed,
+            drive_speed: speed_of(spec.drive_node),
+            load_speed: spec
+                .load_coupling
+                .as_ref()
+                .map_or(0.0, |l| speed_of(l.node)),
+            drive_torque,
         }
     }
 }

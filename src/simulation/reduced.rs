@@ -15,6 +15,7 @@ use nalgebra::DMatrix;
 
 use super::cache::FactorCache;
 use super::dense::{DenseSystem, newmark_dense};
+use super::drive::{Drive, Loads};
 use super::driver::{FastStep, fast_step, gyro_fixed_point};
 use super::varying::{Varying, VaryingContext};
 use super::{Inputs, SimState, SolverKind, StepContext, StepError, System};
@@ -25,8 +26,8 @@ use crate::solver::banded::BlockBand;
 use crate::solver::kernels::{SubMatVec, axpy, dot};
 use crate::solver::modal_reduction::ReductionBasis;
 use crate::solver::newmark::NewmarkConstants;
-use crate::spec::RotorSpec;
-use crate::structure::modal::complex_modes;
+use crate::spec::{DriveMode, RotorSpec};
+use crate::structure::modal::{RIGID_REL, complex_modes};
 
 /// The reduced model and its per-(Δt, Ω) factorizations.
 #[derive(Debug, Clone)]
@@ -37,12 +38,18 @@ pub(super) struct ReducedPath {
     k: Vec<f64>,
     c0: Vec<f64>,
     g: Vec<f64>,
-    /// Reduced load vectors Tᵀe, r each: the drive's θx, the mesh's v (if any), then x, y,
-    /// z, θx of each unbalance.
+    /// Reduced load vectors Tᵀe, r each: the drive's θx, the mesh's v (if any), x, y, z,
+    /// θx of each unbalance, the load node's θx (if any), then Tᵀ M_s u, the frame
+    /// acceleration's inertial load per unit Ω̇ (docs/model.md#drive-modes).
     loads: Vec<f64>,
     n_loads: usize,
     mesh_col: Option<usize>,
     ecc_col: usize,
+    load_col: Option<usize>,
+    inertial_col: usize,
+    /// ũ = TᵀM0 u, the rigid rotation's reduced coordinates (u lies in the span of T: it
+    /// is the lowest mode of a free train, and the attachments reach it otherwise).
+    rigid: Vec<f64>,
     /// Columns of `loads` forming the Woodbury basis (mesh, then y, z, θx per dynamic
     /// unbalance), in the order of [`varying_terms`]' S.
     wb: Vec<usize>,
@@ -111,7 +118,7 @@ pub(super) fn frequencies(
     let rest = basis
         .omega2
         .iter()
-        .filter(|&&w2| w2 > 1e-12 * max)
+        .filter(|&&w2| w2 > RIGID_REL * max)
         .map(|w2| w2.sqrt() / two_pi)
         .collect();
     let m = Mat::<f64>::identity(r, r);
@@ -133,7 +140,7 @@ impl ReducedPath {
         g: Vec<f64>,
         k0: &BlockBand,
         c0: &BlockBand,
-        drive: usize,
+        drive: &Loads,
         mesh: Option<(&[usize], &[f64])>,
         ecc_idx: &[[usize; 4]],
         dynamic: bool,
@@ -141,17 +148,21 @@ impl ReducedPath {
         let r = basis.r;
         let k = project(k0, &basis);
         let c0 = project(c0, &basis);
-        let mut loads = basis.row(drive);
-        let mut mesh_col = None;
-        if let Some((idx, v)) = mesh {
+        // Tᵀw of a sparse vector w.
+        let reduce = |w: &mut dyn Iterator<Item = (usize, f64)>| {
             let mut b = vec![0.0; r];
-            for (&i, &vi) in idx.iter().zip(v) {
+            for (i, wi) in w {
                 for (bj, tj) in b.iter_mut().zip(basis.row(i)) {
-                    *bj += vi * tj;
+                    *bj += wi * tj;
                 }
             }
+            b
+        };
+        let mut loads = basis.row(drive.drive);
+        let mut mesh_col = None;
+        if let Some((idx, v)) = mesh {
             mesh_col = Some(1);
-            loads.extend(b);
+            loads.extend(reduce(&mut idx.iter().copied().zip(v.iter().copied())));
         }
         let ecc_col = loads.len() / r;
         for idx in ecc_idx {
@@ -159,6 +170,13 @@ impl ReducedPath {
                 loads.extend(basis.row(i));
             }
         }
+        let load_col = drive.load.map(|i| {
+            loads.extend(basis.row(i));
+            loads.len() / r - 1
+        });
+        let inertial_col = loads.len() / r;
+        loads.extend(reduce(&mut drive.ms_u.iter().copied()));
+        let rigid = reduce(&mut drive.m0_u.iter().copied());
         let n_loads = loads.len() / r;
         let mut wb: Vec<usize> = mesh_col.into_iter().collect();
         if dynamic {
@@ -198,6 +216,9 @@ impl ReducedPath {
             n_loads,
             mesh_col,
             ecc_col,
+            load_col,
+            inertial_col,
+            rigid,
             wb,
             tmax,
             cache: FactorCache::new(),
@@ -221,13 +242,60 @@ impl ReducedPath {
         &self.loads[l * self.r..(l + 1) * self.r]
     }
 
-    /// Static coordinates under the drive torque with the mean mesh (TᵀK_refT diagonal).
-    pub(super) fn static_coordinates(&self, torque: f64) -> Result<Vec<f64>, AnalysisError> {
-        let eta: Vec<f64> = self
+    /// The reduced external load at `inputs`: drive and load torques and the frame's
+    /// inertial load (TᵀM0T = I holds the rest).
+    fn external_load(&self, drive: &Drive, inputs: &Inputs) -> Vec<f64> {
+        let mut f: Vec<f64> = self
             .load(0)
             .iter()
+            .map(|x| x * drive.drive_torque(inputs))
+            .collect();
+        if let Some(l) = self.load_col {
+            axpy(&mut f, self.load(l), drive.load_torque(inputs));
+        }
+        if inputs.speed_rate != 0.0 {
+            axpy(&mut f, self.load(self.inertial_col), -inputs.speed_rate);
+        }
+        f
+    }
+
+    /// The start's coordinates with the mean mesh (TᵀK_refT = diag(ω̃²)): the static
+    /// solution η = F̃ / ω̃², or in the torque-driven mode the quasi-static state of the
+    /// accelerating train, F̃ − a ũ on the elastic coordinates and none on the rigid one.
+    pub(super) fn static_coordinates(
+        &self,
+        sys: &System,
+        inputs: &Inputs,
+    ) -> Result<Vec<f64>, AnalysisError> {
+        let drive = &sys.drive;
+        let free = drive.mode == DriveMode::Torque;
+        let inputs = &Inputs {
+            speed_rate: if free { 0.0 } else { inputs.speed_rate },
+            ..*inputs
+        };
+        let mut f = self.external_load(drive, inputs);
+        let max = self
+            .basis
+            .omega2
+            .iter()
+            .fold(0.0_f64, |a, &b| a.max(b.abs()));
+        if drive.mode == DriveMode::Torque {
+            axpy(
+                &mut f,
+                &self.rigid,
+                -drive.rigid_load(inputs) / drive.inertia,
+            );
+        }
+        let eta: Vec<f64> = f
+            .iter()
             .zip(&self.basis.omega2)
-            .map(|(f, w2)| torque * f / w2)
+            .map(|(f, &w2)| {
+                if drive.mode == DriveMode::Torque && w2.abs() <= RIGID_REL * max {
+                    0.0
+                } else {
+                    f / w2
+                }
+            })
             .collect();
         if eta.iter().all(|v| v.is_finite()) {
             Ok(eta)
@@ -235,6 +303,19 @@ impl ReducedPath {
             Err(AnalysisError::EigenSolver(
                 "singular reduced stiffness in the static solution".into(),
             ))
+        }
+    }
+
+    /// The rigid part (δ, δ̇, δ̈) of reduced coordinates (η, η̇, η̈): ũᵀη / J0, … (= uᵀM0 q / J0).
+    pub(super) fn rigid_part(&self, drive: &Drive, modal: &[f64]) -> [f64; 3] {
+        let r = self.r;
+        std::array::from_fn(|k| dot(&self.rigid, &modal[k * r..(k + 1) * r]) / drive.inertia)
+    }
+
+    /// Removes the rigid part (δ, δ̇, δ̈) from (η, η̇, η̈) (q −= u δ: η −= ũ δ, u in the span).
+    pub(super) fn remove_rigid(&self, rigid: [f64; 3], modal: &mut [f64]) {
+        for (part, d) in modal.chunks_exact_mut(self.r).zip(rigid) {
+            axpy(part, &self.rigid, -d);
         }
     }
 
@@ -262,27 +343,23 @@ impl ReducedPath {
         }
     }
 
-    /// Model-order q and q̇ with only `dofs` filled (rows of T times η, η̇), the rest 0.
+    /// Model-order q, q̇ and q̈ with only `dofs` filled (rows of T times η, η̇, η̈), the
+    /// rest 0.
     pub(super) fn physical_at(
         &self,
         st: &SimState,
         iperm: &[usize],
         dofs: &[usize],
-    ) -> (Vec<f64>, Vec<f64>) {
+    ) -> [Vec<f64>; 3] {
         let (n, r) = (self.basis.n, self.r);
-        let (mut q, mut qd) = (vec![0.0; n], vec![0.0; n]);
+        let mut out = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         for &d in dofs {
             let k = iperm[d];
-            let (mut a, mut b) = (0.0, 0.0);
-            for j in 0..r {
-                let t = self.basis.t[j * n + k];
-                a += t * st.modal[j];
-                b += t * st.modal[r + j];
+            for (v, part) in out.iter_mut().zip(st.modal.chunks_exact(r)) {
+                v[d] = (0..r).map(|j| self.basis.t[j * n + k] * part[j]).sum();
             }
-            q[d] = a;
-            qd[d] = b;
         }
-        (q, qd)
+        out
     }
 
     /// η = TᵀM0 q of a physical state (and rates), 3r entries.
@@ -316,7 +393,7 @@ impl ReducedPath {
         let mut m = Mat::<f64>::identity(r, r);
         let mut c = at(&self.c0) + at(&self.g) * faer::Scale(inputs.speed);
         let mut k = at(&self.k);
-        let mut f: Vec<f64> = self.load(0).iter().map(|x| x * inputs.torque).collect();
+        let mut f = self.external_load(&sys.drive, inputs);
         if let (Some(mesh), Some(l)) = (&sys.model.mesh, self.mesh_col) {
             let b = self.load(l);
             let kn = mesh.normal_stiffness(mesh.mesh_phase(angle));
@@ -585,7 +662,12 @@ impl FastStep for ReducedPath {
         cq[..r].copy_from_slice(&w.qt);
         cq[r..].copy_from_slice(&w.vt);
         cg.iter_mut().for_each(|v| *v = 0.0);
-        cg[0] = -next.torque;
+        let drive = &sys.drive;
+        cg[0] = -drive.drive_torque(next);
+        if let Some(l) = self.load_col {
+            cg[l] = -drive.load_torque(next);
+        }
+        cg[self.inertial_col] = next.speed_rate;
         if let Some(l) = self.mesh_col {
             cg[l] = mesh_load;
         }

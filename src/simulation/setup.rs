@@ -7,6 +7,7 @@ use std::cell::OnceCell;
 
 use super::constant::{Constant, permute, solver_order};
 use super::dense::acceleration;
+use super::drive::Drive;
 use super::fast::FullPath;
 use super::reduced::{self, ReducedPath, attachment_dofs};
 use super::varying::Unbalance;
@@ -19,7 +20,7 @@ use crate::error::AnalysisError;
 use crate::gear::eccentric_mass::{EccentricMass, NODE_DOFS, UnbalanceModel};
 use crate::solver::banded::BlockBand;
 use crate::solver::modal_reduction::{ReductionBasis, Structure, reduction_basis};
-use crate::spec::RotorSpec;
+use crate::spec::{DriveMode, RotorSpec};
 use crate::structure::RotorModel;
 use crate::structure::modal::{complex_modes, undamped_modes};
 use crate::structure::rayleigh::Rayleigh;
@@ -33,14 +34,32 @@ const RITZ_FREQUENCY_MODES: usize = 60;
 
 impl Simulation {
     /// Assemble, resolve the automatic options, and place the state at t = 0 with the
-    /// given initial inputs (torque [N·m], speed [rad/s]).
+    /// given initial inputs (torque \[N·m\], speed \[rad/s\]; no load torque).
     pub fn new(
         spec: &RotorSpec,
         options: SimulationOptions,
         torque: f64,
         speed: f64,
     ) -> Result<Self, SetupError> {
-        validate(&options, torque, speed)?;
+        let inputs = Inputs {
+            torque,
+            speed,
+            ..Inputs::default()
+        };
+        Self::with_inputs(spec, options, inputs)
+    }
+
+    /// [`Simulation::new`] with all initial inputs and their rates: the static start holds
+    /// the inertial load of the frame's acceleration `speed_rate` (a run-up that starts
+    /// accelerating starts without a transient; the torque-driven mode takes the train's
+    /// own acceleration instead).
+    pub fn with_inputs(
+        spec: &RotorSpec,
+        options: SimulationOptions,
+        inputs: Inputs,
+    ) -> Result<Self, SetupError> {
+        let speed = inputs.speed;
+        validate(&options, &inputs)?;
         let model = RotorModel::new(spec)?;
         let n = model.dof_count();
         let unbalances = unbalances(spec, options.unbalance_model);
@@ -94,6 +113,7 @@ impl Simulation {
             .map(|u| NODE_DOFS.map(|a| iperm[global_dof(u.node, a)]))
             .collect();
         let drive_dof = global_dof(spec.drive_node, dof::THETA_X);
+        let drive = Drive::new(spec, &model.mass, &m0_dense, &iperm);
         let m0 = band(&m0_dense);
         let k0 = band(&model.stiffness);
         let g = band(&model.gyroscopic);
@@ -135,7 +155,7 @@ impl Simulation {
                     g_r,
                     &k0,
                     &c0,
-                    iperm[drive_dof],
+                    &drive.solver,
                     model.mesh.as_ref().map(|_| (&mesh_idx[..], &v[..])),
                     &ecc_idx,
                     dynamic,
@@ -169,6 +189,7 @@ impl Simulation {
                 model,
                 options,
                 unbalances,
+                drive,
             },
             dt,
             rayleigh,
@@ -180,12 +201,7 @@ impl Simulation {
                 qd: vec![0.0; full_n],
                 qdd: vec![0.0; full_n],
                 driver_angle: 0.0,
-                inputs: Inputs {
-                    torque,
-                    speed,
-                    torque_rate: 0.0,
-                    speed_rate: 0.0,
-                },
+                inputs,
                 steps: 0,
                 last_step: 0.0,
                 modal: vec![0.0; modal_n],
@@ -193,7 +209,7 @@ impl Simulation {
             },
             physical: OnceCell::new(),
         };
-        sim.start(torque)?;
+        sim.start()?;
         Ok(sim)
     }
 
@@ -203,20 +219,27 @@ impl Simulation {
         self.sys.static_solution(torque)
     }
 
-    /// The initial state: static equilibrium under `torque` (or rest), then the
+    /// The initial state: static equilibrium under the initial inputs (or rest; in the
+    /// torque-driven mode the quasi-static state of the accelerating train), then the
     /// consistent acceleration.
-    fn start(&mut self, torque: f64) -> Result<(), SetupError> {
+    fn start(&mut self) -> Result<(), SetupError> {
         if self.sys.options.initial == InitialCondition::Static {
+            let inputs = self.state.inputs;
             match &self.path {
                 Path::Full(_) => {
-                    let q = self.sys.static_solution(torque)?;
+                    let q = self.sys.start_solution(&inputs)?;
                     self.state.q = permute(&q, &self.sys.constant.perm);
                 }
                 Path::Reduced(red) => {
-                    let eta = red.static_coordinates(torque)?;
+                    let eta = red.static_coordinates(&self.sys, &inputs)?;
                     self.state.modal[..eta.len()].copy_from_slice(&eta);
                 }
             }
+        }
+        // The torque-driven frame starts with the train's acceleration uᵀF / J0.
+        let drive = &self.sys.drive;
+        if drive.mode == DriveMode::Torque {
+            self.state.inputs.speed_rate = drive.rigid_load(&self.state.inputs) / drive.inertia;
         }
         self.physical.take();
         let acc = self.consistent_acceleration()?;
@@ -253,11 +276,15 @@ impl Simulation {
 }
 
 /// The options and initial inputs a simulation can start from.
-fn validate(options: &SimulationOptions, torque: f64, speed: f64) -> Result<(), SetupError> {
+fn validate(options: &SimulationOptions, inputs: &Inputs) -> Result<(), SetupError> {
     options.newmark.validate()?;
     for (field, v, rule) in [
-        ("input_torque", torque, Rule::Finite),
-        ("input_speed", speed, Rule::Finite),
+        ("input_torque", inputs.torque, Rule::Finite),
+        ("input_speed", inputs.speed, Rule::Finite),
+        ("load_torque", inputs.load_torque, Rule::Finite),
+        ("input_torque rate", inputs.torque_rate, Rule::Finite),
+        ("input_speed rate", inputs.speed_rate, Rule::Finite),
+        ("load_torque rate", inputs.load_torque_rate, Rule::Finite),
         ("solver.dt", options.dt, Rule::NonNegative),
         ("damping.ratio", options.damping_ratio, Rule::NonNegative),
         ("damping.f_i", options.damping_f_i, Rule::NonNegative),

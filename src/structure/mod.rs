@@ -20,10 +20,10 @@ pub mod timoshenko;
 use faer::Mat;
 use nalgebra::SMatrix;
 
-use crate::dof::{NODE_DOF, global_dof};
+use crate::dof::{self, NODE_DOF, global_dof};
 use crate::error::SpecError;
 use crate::gear::mesh::GearMesh;
-use crate::spec::RotorSpec;
+use crate::spec::{DriveMode, LoadCouplingSpec, RotorSpec};
 use bearing::{axial_stop_matrices, bearing_matrices};
 use disk::Disk;
 use load_coupling::load_coupling_matrices;
@@ -64,6 +64,24 @@ fn add_block<const R: usize>(target: &mut Mat<f64>, first: usize, block: &SMatri
     }
 }
 
+/// The load coupling to the dynamometer, assembled in the dynamometer mode only.
+pub fn dynamometer_coupling(spec: &RotorSpec) -> Option<LoadCouplingSpec> {
+    spec.load_coupling
+        .clone()
+        .filter(|_| spec.drive.mode == DriveMode::Dynamometer)
+}
+
+/// The drive coupling from the drive node to the speed source, in the speed-driven mode
+/// only: a torsional spring–damper to ground in the vibratory coordinates, as the load
+/// coupling is.
+pub fn drive_coupling(spec: &RotorSpec) -> Option<LoadCouplingSpec> {
+    (spec.drive.mode == DriveMode::Speed).then_some(LoadCouplingSpec {
+        node: spec.drive_node,
+        stiffness: spec.drive.stiffness,
+        damping: spec.drive.damping,
+    })
+}
+
 impl RotorModel {
     /// Validate the specification and assemble M, K, C and G.
     pub fn new(spec: &RotorSpec) -> Result<Self, SpecError> {
@@ -99,6 +117,12 @@ impl RotorModel {
             add_block(&mut mass, at, &disk.mass_matrix());
             add_block(&mut gyroscopic, at, &(disk.gyroscopic_matrix() * ratio));
         }
+        // The driven machine's inertia sits at the load node in every mode.
+        if let Some(l) = &spec.load_coupling {
+            let d = global_dof(l.node, dof::THETA_X);
+            mass[(d, d)] += spec.drive.load_inertia;
+        }
+        let couplings = [dynamometer_coupling(spec), drive_coupling(spec)];
         let supports = spec
             .bearings
             .iter()
@@ -109,8 +133,9 @@ impl RotorModel {
                     .map(|a| (a.node, axial_stop_matrices(a))),
             )
             .chain(
-                spec.load_coupling
+                couplings
                     .iter()
+                    .flatten()
                     .map(|l| (l.node, load_coupling_matrices(l))),
             );
         for (node, (k, c)) in supports {

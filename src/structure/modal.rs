@@ -17,7 +17,7 @@ use crate::error::AnalysisError;
 use crate::structure::RotorModel;
 
 /// Relative threshold on ω² below which a mode counts as a rigid-body mode.
-const RIGID_REL: f64 = 1e-12;
+pub const RIGID_REL: f64 = 1e-12;
 
 /// Undamped modes of (M, K): ascending ω² and mass-normalised shapes (columns of Φ).
 #[derive(Debug, Clone)]

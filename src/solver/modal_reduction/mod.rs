@@ -215,10 +215,12 @@ pub fn reduction_basis(
             let col = &x[j * n..(j + 1) * n];
             s.k_ref(col, &mut kx);
             s.mass(col, &mut mx);
+            // ‖(K − λM)x‖ / ‖(K − σM)x‖: relative to the factorized operator, which a rigid
+            // mode (K x = 0) does not make vanish.
             let (mut num, mut den) = (0.0, 0.0);
             for (a, b) in kx.iter().zip(&mx) {
                 num += (a - l * b).powi(2);
-                den += a * a;
+                den += (a - SHIFT * b).powi(2);
             }
             residual = residual.max((num / den.max(f64::MIN_POSITIVE)).sqrt());
         }
