@@ -386,12 +386,14 @@ fn run_sequence(calls: &[Call], stats: &Stats) -> Result<(), TestCaseError> {
                 Call::ExitInit => {
                     let s = (a.fmi2ExitInitializationMode)(f.c);
                     if ok_here {
+                        // fmi2Warning: initialized, with validity warnings (the paper's
+                        // case has them; the parameters set may remove them).
                         if m.maybe_bad {
-                            prop_assert!(s == fmi2OK || s == fmi2Error, "{}", ctx(s));
+                            prop_assert!(initialized(s) || s == fmi2Error, "{}", ctx(s));
                         } else {
-                            prop_assert_eq!(s, fmi2OK, "{}", ctx(s));
+                            prop_assert!(initialized(s), "{}", ctx(s));
                         }
-                        if s == fmi2OK {
+                        if initialized(s) {
                             m.st = Complete;
                             m.time = m.start;
                         } else {
@@ -550,7 +552,9 @@ fn run_sequence(calls: &[Call], stats: &Stats) -> Result<(), TestCaseError> {
                     match &taken[*slot] {
                         None => prop_assert_eq!(s, fmi2Error, "{}", ctx(s)),
                         Some(t) => {
-                            prop_assert_eq!(s, fmi2OK, "{}", ctx(s));
+                            // fmi2Warning when the model is rebuilt for the state and
+                            // reports its validity warnings.
+                            prop_assert!(initialized(s), "{}", ctx(s));
                             m = t.clone();
                             // a state taken after a failed step continues as StepComplete
                             if m.st == Failed {
@@ -669,8 +673,13 @@ fn run_sequence(calls: &[Call], stats: &Stats) -> Result<(), TestCaseError> {
                             && !m.stop.is_some_and(|stop| t1 > stop && !same_time(t1, stop))
                             && *h < 10.0; // huge steps are refused (internal step limit)
                         if valid {
-                            prop_assert!(s == fmi2OK || s == fmi2Discard, "{}", ctx(s));
-                            if s == fmi2OK {
+                            // fmi2Warning: an explicit solver.dt that aliases the mesh.
+                            prop_assert!(
+                                s == fmi2OK || s == fmi2Warning || s == fmi2Discard,
+                                "{}",
+                                ctx(s)
+                            );
+                            if s != fmi2Discard {
                                 m.time = t1;
                                 stats.ok_steps.set(stats.ok_steps.get() + 1);
                             } else {

@@ -5,6 +5,8 @@
 
 use std::f64::consts::PI;
 
+use nalgebra::{Matrix3, Vector3};
+
 use helical_gear_rotor::RotorSpec;
 use helical_gear_rotor::gear::eccentric_mass::UnbalanceModel;
 use helical_gear_rotor::simulation::{Inputs, Outputs, Simulation, SimulationOptions};
@@ -262,4 +264,68 @@ fn speed_source_delivers_inertia_and_load_torque() {
             o.output_torque
         );
     }
+}
+
+/// Amplitude of the line at `f` [Hz] in (t, x) samples: least-squares fit of
+/// a + b cos 2πft + c sin 2πft (3 × 3 normal equations), √(b² + c²).
+fn line_amplitude(samples: &[(f64, f64)], f: f64) -> f64 {
+    let mut n = Matrix3::zeros();
+    let mut r = Vector3::zeros();
+    for &(t, x) in samples {
+        let w = 2.0 * PI * f * t;
+        let basis = Vector3::new(1.0, w.cos(), w.sin());
+        n += basis * basis.transpose();
+        r += basis * x;
+    }
+    let c = n.lu().solve(&r).unwrap();
+    c[1].hypot(c[2])
+}
+
+#[test]
+fn automatic_step_follows_a_run_up() {
+    // From standstill to 10,000 rpm in 1 s (dynamometer, 126 N·m), then 0.3 s at 10,000 rpm:
+    // the mesh line in the tooth force over the last 0.2 s against a run started there.
+    let spec = RotorSpec::paper();
+    let top = 10_000.0 * RPM;
+    let mesh_hz = 17.0 * top / (2.0 * PI);
+    let run = |start: f64, ramp: f64| {
+        let mut sim = Simulation::new(&spec, SimulationOptions::default(), 126.0, start).unwrap();
+        let dt0 = sim.dt();
+        let h = 5e-5;
+        let mut samples = Vec::new();
+        let mut finest = dt0;
+        while sim.state().time < ramp + 0.3 - 1e-9 {
+            let t = sim.state().time;
+            let (speed, rate) = if t < ramp - 1e-12 {
+                (start + (top - start) * t / ramp, (top - start) / ramp)
+            } else {
+                (top, 0.0)
+            };
+            sim.set_inputs(Inputs {
+                torque: 126.0,
+                speed,
+                speed_rate: rate,
+                ..Inputs::default()
+            })
+            .unwrap();
+            finest = finest.min(sim.step_limit(h));
+            sim.advance_to(t + h).unwrap();
+            if t >= ramp + 0.1 - 1e-9 {
+                samples.push((sim.state().time, sim.outputs().mesh_force));
+            }
+        }
+        (line_amplitude(&samples, mesh_hz), dt0, finest)
+    };
+    let (ramped, dt0, finest) = run(0.0, 1.0);
+    let (steady, dt_steady, _) = run(top, 0.0);
+    let per_period = 1.0 / (mesh_hz * finest);
+    eprintln!(
+        "auto dt: run-up from 0 rpm, Δt0 = {dt0:.4e} s, finest level {finest:.4e} s \
+         ({per_period:.1} steps per mesh period at 10,000 rpm); started at 10,000 rpm: \
+         Δt = {dt_steady:.4e} s. Mesh line {mesh_hz:.1} Hz: {ramped:.2} N vs {steady:.2} N \
+         ({:+.2} %)",
+        100.0 * (ramped / steady - 1.0)
+    );
+    assert!(per_period >= 20.0);
+    assert!((ramped / steady - 1.0).abs() < 0.03);
 }

@@ -54,7 +54,7 @@ fn full_lifecycle() {
             (fm - 2833.333333333333).abs() < 1e-6,
             "rebuilt after a change: {fm}"
         );
-        assert_eq!((a.fmi2ExitInitializationMode)(f.c), fmi2OK);
+        assert_eq!((a.fmi2ExitInitializationMode)(f.c), PAPER_INIT);
         let all: Vec<u32> = VARIABLES
             .iter()
             .filter(|v| v.ty == VarType::Real)
@@ -431,7 +431,7 @@ fn stop_time_is_enforced() {
             fmi2OK
         );
         assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK);
-        assert_eq!((a.fmi2ExitInitializationMode)(f.c), fmi2OK);
+        assert_eq!((a.fmi2ExitInitializationMode)(f.c), PAPER_INIT);
     }
     assert_eq!(f.step(0.0, 3.0 * H), fmi2Error);
     assert_eq!(f.step(0.0, 2.0 * H), fmi2OK);
@@ -456,12 +456,13 @@ fn state_get_set_and_serialize_continue_bit_identically() {
     assert_eq!(s2, s);
     f.free_state(s);
 
-    // deserialized into a fresh, uninitialized instance: the model is rebuilt
+    // deserialized into a fresh, uninitialized instance: the model is rebuilt, and reports
+    // its configuration's validity warnings as the first instance did at initialization
     let g = new_fmu();
     let d = g.deserialize(&bytes).unwrap();
     assert_eq!(
         unsafe { (api().fmi2SetFMUstate)(g.c, d) },
-        fmi2OK,
+        PAPER_INIT,
         "{}",
         g.sink.dump()
     );
@@ -852,7 +853,7 @@ fn bad_parameter_case(
         assert_eq!(fix(&f), fmi2OK);
         assert_eq!(
             (a.fmi2ExitInitializationMode)(f.c),
-            fmi2OK,
+            PAPER_INIT,
             "{}",
             f.sink.dump()
         );
@@ -1012,10 +1013,78 @@ fn start_time_and_speed_change() {
     unsafe {
         assert_eq!((a.fmi2SetupExperiment)(f.c, 0, 0.0, 2.5, 0, 0.0), fmi2OK);
         assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK);
-        assert_eq!((a.fmi2ExitInitializationMode)(f.c), fmi2OK);
+        assert_eq!((a.fmi2ExitInitializationMode)(f.c), PAPER_INIT);
     }
     assert_eq!(f.step(2.5, H), fmi2OK);
     assert_eq!(f.set(VR_INPUT_SPEED, 8000.0), fmi2OK);
     assert_eq!(f.step(2.5 + H, H), fmi2OK);
     assert!(f.get(&outputs()).unwrap().iter().all(|x| x.is_finite()));
+}
+
+#[test]
+fn validity_warnings_at_initialization() {
+    // The paper's case: both checks fail, each logged once with status fmi2Warning.
+    let f = new_fmu();
+    let a = api();
+    unsafe {
+        assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK);
+        assert_eq!((a.fmi2ExitInitializationMode)(f.c), fmi2Warning);
+    }
+    let warnings: Vec<String> = f
+        .sink
+        .lines()
+        .into_iter()
+        .filter(|(s, _, _)| *s == fmi2Warning)
+        .map(|(_, _, m)| m)
+        .collect();
+    assert_eq!(warnings.len(), 2, "{}", f.sink.dump());
+    assert!(warnings[0].contains("9.001 mm") && warnings[0].contains("working depth 6.000 mm"));
+    assert!(
+        warnings[1].contains("θx = 1.135 rad at node 1"),
+        "{warnings:?}"
+    );
+    assert_eq!(f.step(0.0, H), fmi2OK, "the warnings are given once");
+
+    // Shafts of 30 mm radius pass both checks: fmi2OK, nothing logged.
+    let g = new_fmu();
+    unsafe {
+        assert_eq!((a.fmi2EnterInitializationMode)(g.c), fmi2OK);
+        assert_eq!(g.set(VR_SHAFT_RADIUS, 0.03), fmi2OK);
+        assert_eq!(
+            (a.fmi2ExitInitializationMode)(g.c),
+            fmi2OK,
+            "{}",
+            g.sink.dump()
+        );
+    }
+    assert!(g.sink.lines().is_empty(), "{}", g.sink.dump());
+}
+
+#[test]
+fn an_aliasing_solver_dt_warns_once_naming_both_numbers() {
+    // 1e-4 s at 10,000 rpm: 3.53 steps per 3.53e-4 s mesh period.
+    let f = new_fmu();
+    let a = api();
+    unsafe {
+        assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK);
+        assert_eq!(f.set(VR_SOLVER_DT, 1e-4), fmi2OK);
+        assert_eq!((a.fmi2ExitInitializationMode)(f.c), PAPER_INIT);
+    }
+    let before = f.sink.lines().len();
+    assert_eq!(f.step(0.0, 1e-3), fmi2Warning);
+    let lines = f.sink.lines();
+    assert_eq!(lines.len(), before + 1, "{}", f.sink.dump());
+    let m = &lines[before].2;
+    assert!(
+        m.contains("solver.dt = 1e-4 s gives 3.53 internal steps per mesh period at 10000.0 rpm")
+            && m.contains("fewer than 10"),
+        "{m}"
+    );
+    assert_eq!(f.step(1e-3, 1e-3), fmi2OK, "once");
+    // The automatic step never warns: at 10,000 rpm it keeps 20 steps per period.
+    let g = new_fmu();
+    g.init();
+    let n = g.sink.lines().len();
+    assert_eq!(g.step(0.0, 1e-3), fmi2OK);
+    assert_eq!(g.sink.lines().len(), n);
 }

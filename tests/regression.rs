@@ -53,12 +53,26 @@ fn calculated() -> Vec<u32> {
         .collect()
 }
 
+/// Outputs added after the hashes were first recorded: hashing them would change every
+/// hash while the physics of the recorded ones stays bit-identical. Their own checks live
+/// in tests/drive_modes.rs and tests/fmi_abi.rs.
+const ADDED_OUTPUTS: [&str; 3] = ["drive.speed", "load.speed", "drive.torque"];
+
+/// The outputs the recorded hashes cover.
+fn recorded_outputs() -> Vec<u32> {
+    VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && !ADDED_OUTPUTS.contains(&v.name))
+        .map(|v| v.vr)
+        .collect()
+}
+
 /// `steps` communication steps of `h` from an initialized instance: the torque follows the
 /// paper's 32 Hz ripple (126 ± 12.6 N·m, held over each step), the speed ramps at
 /// `speed_rate` [rpm/s] through the input derivative. Hash of the calculated parameters and
 /// every output after every step.
 fn run_hash(f: &Fmu, steps: usize, h: f64, speed_rate: f64) -> u64 {
-    let outs = outputs();
+    let outs = recorded_outputs();
     let mut values = f.get(&calculated()).unwrap();
     for i in 0..steps {
         let t = h * i as f64;

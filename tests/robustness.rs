@@ -105,7 +105,8 @@ fn rule(name: &str) -> Rule {
         | "gear2.mass"
         | "gear.normal_module"
         | "gear.face_width"
-        | "load.torsional_stiffness" => Positive,
+        | "load.torsional_stiffness"
+        | "drive.torsional_stiffness" => Positive,
         "bearing.kyy"
         | "bearing.kzz"
         | "bearing.cyy"
@@ -120,6 +121,8 @@ fn rule(name: &str) -> Rule {
         | "unbalance2.mass"
         | "unbalance2.eccentricity"
         | "load.torsional_damping"
+        | "drive.torsional_damping"
+        | "load.inertia"
         | "damping.ratio"
         | "damping.f_i"
         | "damping.f_j" => NonNegative,
@@ -193,9 +196,10 @@ fn check_usable(f: &Fmu, what: &str) {
         c.iter().all(|x| x.is_finite()),
         "{what}: calculated parameters {c:?}"
     );
+    // fmi2Warning: a solver.dt that aliases the mesh says so.
     let s = f.step(0.0, H);
     assert!(
-        s == fmi2OK || s == fmi2Discard,
+        s == fmi2OK || s == fmi2Warning || s == fmi2Discard,
         "{what}: step {s:?} {}",
         f.sink.dump()
     );
@@ -251,7 +255,7 @@ fn every_real_parameter_refuses_invalid_values_naming_itself() {
             }
             assert_eq!(set, fmi2OK, "{what}: {}", f.sink.dump());
             let exit = exit.unwrap();
-            assert!(exit == fmi2OK || exit == fmi2Error, "{what}: {exit:?}");
+            assert!(initialized(exit) || exit == fmi2Error, "{what}: {exit:?}");
             match must_refuse(r, x) {
                 Some(true) => assert_eq!(exit, fmi2Error, "{what} accepted"),
                 // plausible values of the physics must be accepted, except where the rotor
@@ -275,7 +279,7 @@ fn every_real_parameter_refuses_invalid_values_naming_itself() {
                 assert_eq!(f.set(v.vr, fix), fmi2OK);
                 assert_eq!(
                     unsafe { (api().fmi2ExitInitializationMode)(f.c) },
-                    fmi2OK,
+                    PAPER_INIT,
                     "{what}: fixed"
                 );
                 check_usable(&f, &what);
@@ -349,6 +353,14 @@ fn every_integer_parameter_refuses_invalid_codes_naming_itself() {
                 (i32::MAX, Some(true)),
                 (i32::MIN, Some(true)),
             ],
+            "drive.mode" => vec![
+                (-1, Some(true)),
+                (1, Some(false)),
+                (2, Some(false)),
+                (3, Some(true)),
+                (i32::MAX, Some(true)),
+                (i32::MIN, Some(true)),
+            ],
             other => panic!("no physical rule for Integer parameter {other}"),
         };
         for (x, refuse) in cases {
@@ -359,7 +371,7 @@ fn every_integer_parameter_refuses_invalid_codes_naming_itself() {
             }
             assert_eq!(set_int(&f, v.vr, x), fmi2OK, "{what}");
             let exit = unsafe { (a.fmi2ExitInitializationMode)(f.c) };
-            assert!(exit == fmi2OK || exit == fmi2Error, "{what}");
+            assert!(initialized(exit) || exit == fmi2Error, "{what}");
             if let Some(r) = refuse {
                 assert_eq!(exit == fmi2Error, r, "{what}: {}", f.sink.dump());
             }
@@ -404,7 +416,7 @@ fn bad_model_config_files_fail_initialization_naming_model_config() {
         assert_eq!(exit, fmi2Error, "{c}");
         assert!(f.sink.contains("model.config"), "{c}: {}", f.sink.dump());
         assert_eq!(set_str(&f, VR_MODEL_CONFIG, ""), fmi2OK);
-        assert_eq!(unsafe { (a.fmi2ExitInitializationMode)(f.c) }, fmi2OK);
+        assert_eq!(unsafe { (a.fmi2ExitInitializationMode)(f.c) }, PAPER_INIT);
     }
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -656,7 +668,7 @@ fn loading_and_unloading_the_library_repeatedly_is_safe() {
             );
             assert!(!c.is_null());
             assert_eq!(enter(c), fmi2OK);
-            assert_eq!(exit(c), fmi2OK, "{}", sink.dump());
+            assert_eq!(exit(c), PAPER_INIT, "{}", sink.dump());
             assert_eq!(step(c, 0.0, H, 1), fmi2OK);
             free(c);
             assert_eq!(libc::dlclose(lib), 0, "dlclose failed in cycle {cycle}");

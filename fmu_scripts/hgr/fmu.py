@@ -1,6 +1,7 @@
 """The FMUs: repository paths, builds, unpacking, and instances that keep the FMU's log."""
 
 import io
+import itertools
 import os
 import pathlib
 import shutil
@@ -9,6 +10,7 @@ import tempfile
 from ctypes import byref
 
 from fmpy import calloc, extract, free, read_model_description, simulate_fmu
+from fmpy.fmi1 import printLogMessage
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 from fmpy.logging import addLoggerProxy
@@ -43,6 +45,33 @@ def motor_fmu(build=False):
     return MOTOR_FMU
 
 
+# FMPy's native logger proxy (fmpy.logging) formats the FMU's printf-style messages and
+# forwards them to ONE process-wide Python logger, the one of the last addLoggerProxy call.
+# Registering a logger per instance therefore leaves the proxy pointing at a callback that
+# dies with its instance, and the next FMU that logs through the proxy (fmpy's default
+# callbacks included) crashes the interpreter. So the proxy is registered once, here, with
+# a dispatcher that lives as long as the module and routes each message by the instance's
+# componentEnvironment to its log; messages of other instances are printed as fmpy does.
+_LOGS = {}  # componentEnvironment (int) -> the instance's log list
+
+
+def _dispatch(env, name, status, category, message):
+    log = _LOGS.get(env or 0)
+    if log is None:
+        printLogMessage(env, name, status, category, message)
+        return
+    cat = category.decode(errors="replace") if category else ""
+    msg = message.decode(errors="replace") if message else ""
+    log.append(f"[{STATUS[status] if 0 <= status < 6 else status}] {cat}: {msg}")
+
+
+_DISPATCH = fmi2CallbackLoggerTYPE(_dispatch)
+_PROXIED = fmi2CallbackFunctions()
+_PROXIED.logger = _DISPATCH
+addLoggerProxy(byref(_PROXIED))  # _PROXIED.logger is now the native proxy
+_NEXT_ENV = itertools.count(1)
+
+
 class FMU2Instance(FMU2Slave):
     """An instantiated FMU2Slave (Co-Simulation) whose log messages are collected in .log as
     "[Status] category: message"; a with block frees it at its end. (fmpy loads the FMI
@@ -53,23 +82,27 @@ class FMU2Instance(FMU2Slave):
                          modelIdentifier=unpacked.md.coSimulation.modelIdentifier,
                          instanceName=name)
         self.log = []
-
-        def logger(_env, _name, status, category, message):
-            cat = category.decode(errors="replace") if category else ""
-            msg = message.decode(errors="replace") if message else ""
-            self.log.append(f"[{STATUS[status] if 0 <= status < 6 else status}] {cat}: {msg}")
-
+        self._env = next(_NEXT_ENV)
+        _LOGS[self._env] = self.log
         self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        self._callbacks.logger = _PROXIED.logger
         self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(self._callbacks))  # formats the FMU's printf-style messages
+        self._callbacks.componentEnvironment = self._env
         self.instantiate(callbacks=self._callbacks)
 
     def errors(self):
         """The messages of the log with status Discard, Error or Fatal, without the prefix."""
         return [m.split(": ", 1)[-1] for m in self.log
                 if m.startswith(("[Discard]", "[Error]", "[Fatal]"))]
+
+    def warnings(self):
+        """The messages of the log with status Warning, without the prefix."""
+        return [m.split(": ", 1)[-1] for m in self.log if m.startswith("[Warning]")]
+
+    def freeInstance(self):
+        super().freeInstance()
+        _LOGS.pop(self._env, None)
 
     def __enter__(self):
         return self

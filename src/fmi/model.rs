@@ -229,6 +229,13 @@ pub trait FmuModel: Sized + Send + 'static {
     /// or `None` if the model does not provide it.
     fn real_derivative(&mut self, vr: u32, order: i32) -> Option<f64>;
 
+    /// Warnings raised since the last call (at build or in a step), each once: the layer
+    /// logs them with status fmi2Warning, and fmi2ExitInitializationMode or fmi2DoStep
+    /// returns fmi2Warning. The default has none.
+    fn take_warnings(&mut self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// Appends the dynamic state (everything `do_step` changes) to `out`.
     fn save_state(&self, out: &mut Vec<u8>);
 

@@ -93,7 +93,14 @@ impl FmuModel for RotorFmu {
             ust,
             ..StressOptions::default()
         };
-        let mut sim = Simulation::new(&spec, options, torque, speed_rpm * RPM).map_err(|e| {
+        let load_torque = p.finite(VR_LOAD_TORQUE, "load_torque")?;
+        let inputs = SimInputs {
+            torque,
+            speed: speed_rpm * RPM,
+            load_torque,
+            ..SimInputs::default()
+        };
+        let mut sim = Simulation::with_inputs(&spec, options, inputs).map_err(|e| {
             if config.is_empty() {
                 format!(
                     "the simulation cannot be set up: {e}{}",
@@ -167,11 +174,13 @@ impl FmuModel for RotorFmu {
     }
 
     fn check_step(&self, _t: f64, h: f64) -> Result<(), String> {
-        let steps = (h / self.sim.dt()).ceil();
+        let dt = self.sim.step_limit(h);
+        let steps = (h / dt).ceil();
         if steps > MAX_INTERNAL_STEPS_PER_DOSTEP {
             return Err(format!(
-                "it needs {steps:e} internal steps of solver.dt = {:e} s, more than the limit \
-                 {MAX_INTERNAL_STEPS_PER_DOSTEP:e} per fmi2DoStep; use shorter communication steps",
+                "it needs {steps:e} internal steps of {dt:e} s (solver.dt {:e} s at this \
+                 speed), more than the limit {MAX_INTERNAL_STEPS_PER_DOSTEP:e} per fmi2DoStep; \
+                 use shorter communication steps",
                 self.sim.dt()
             ));
         }
@@ -185,7 +194,8 @@ impl FmuModel for RotorFmu {
             speed: inputs.value(VR_INPUT_SPEED) * RPM,
             torque_rate: inputs.slope(VR_INPUT_TORQUE),
             speed_rate: inputs.slope(VR_INPUT_SPEED) * RPM,
-            ..Default::default()
+            load_torque: inputs.value(VR_LOAD_TORQUE),
+            load_torque_rate: inputs.slope(VR_LOAD_TORQUE),
         };
         let fail = |sim: &Simulation, e: StepError| StepFailure {
             time: match e {
@@ -240,7 +250,14 @@ impl FmuModel for RotorFmu {
             Quantity::MeshForce => self.outputs().mesh_force,
             Quantity::TransmissionError => self.outputs().dte,
             Quantity::OutputTorque => self.outputs().output_torque,
+            Quantity::DriveSpeed => self.outputs().drive_speed / RPM,
+            Quantity::LoadSpeed => self.outputs().load_speed / RPM,
+            Quantity::DriveTorque => self.outputs().drive_torque,
         }
+    }
+
+    fn take_warnings(&mut self) -> Vec<String> {
+        self.sim.take_warnings()
     }
 
     fn real_derivative(&mut self, vr: u32, order: i32) -> Option<f64> {
@@ -321,6 +338,11 @@ mod tests {
                 vr: VR_INPUT_SPEED,
                 value: 10_000.0,
                 slope: 0.0,
+            },
+            crate::fmi::Input {
+                vr: VR_LOAD_TORQUE,
+                value: 40.0,
+                slope: -20.0,
             },
         ];
         let inputs = Inputs {

@@ -33,6 +33,10 @@ pub(super) enum Quantity {
     MeshForce,
     TransmissionError,
     OutputTorque,
+    /// Speeds of the drive and the load node [rpm], torque at the drive node \[N·m\].
+    DriveSpeed,
+    LoadSpeed,
+    DriveTorque,
     Stress(Criterion),
     SafetyFactor,
     // Calculated parameters.
@@ -67,6 +71,9 @@ pub(super) fn quantity(vr: u32) -> Option<Quantity> {
         VR_MESH_FORCE => Quantity::MeshForce,
         VR_MESH_DTE => Quantity::TransmissionError,
         VR_OUTPUT_TORQUE => Quantity::OutputTorque,
+        VR_DRIVE_SPEED => Quantity::DriveSpeed,
+        VR_LOAD_SPEED => Quantity::LoadSpeed,
+        VR_DRIVE_TORQUE => Quantity::DriveTorque,
         VR_STRESS_VON_MISES_MAX => Quantity::Stress(Criterion::VonMises),
         VR_STRESS_TWIN_SHEAR_MAX => Quantity::Stress(Criterion::TwinShear),
         VR_STRESS_UNIFIED_MAX => Quantity::Stress(Criterion::Unified),
@@ -94,6 +101,9 @@ fn name(q: Quantity) -> String {
         Quantity::MeshForce => "mesh.force".into(),
         Quantity::TransmissionError => "mesh.dte".into(),
         Quantity::OutputTorque => "output_torque".into(),
+        Quantity::DriveSpeed => "drive.speed".into(),
+        Quantity::LoadSpeed => "load.speed".into(),
+        Quantity::DriveTorque => "drive.torque".into(),
         Quantity::Stress(c) => format!(
             "stress.{}_max",
             match c {

@@ -16,7 +16,8 @@ use crate::gear::mesh_stiffness::MeshModel;
 use crate::simulation::SimulationOptions;
 use crate::solver::newmark::NewmarkParams;
 use crate::spec::{
-    BearingSpec, DiskSpec, DriveSpec, GearPairSpec, Material, RotorSpec, StageParams, UnbalanceSpec,
+    BearingSpec, DiskSpec, DriveMode, DriveSpec, GearPairSpec, Material, RotorSpec, StageParams,
+    UnbalanceSpec,
 };
 use crate::strength::criteria::UstParams;
 
@@ -190,7 +191,25 @@ fn stage_from_parameters(p: &Params<'_>, nominal_torque: f64) -> Result<StagePar
         unbalance2: unbalance(VR_UNBALANCE2_MASS, VR_UNBALANCE2_ECCENTRICITY, "unbalance2")?,
         load_stiffness: p.positive(VR_LOAD_TORSIONAL_STIFFNESS, "load.torsional_stiffness")?,
         load_damping: p.non_negative(VR_LOAD_TORSIONAL_DAMPING, "load.torsional_damping")?,
-        drive: DriveSpec::default(),
+        drive: drive_from_parameters(p)?,
+    })
+}
+
+/// `drive.mode`, the drive coupling and `load.inertia`.
+fn drive_from_parameters(p: &Params<'_>) -> Result<DriveSpec, String> {
+    let code = p.0.integer(VR_DRIVE_MODE);
+    let mode = DriveMode::from_code(i64::from(code)).ok_or_else(|| {
+        bad(
+            "drive.mode",
+            code,
+            &format!("unknown code ({})", DriveMode::CODES),
+        )
+    })?;
+    Ok(DriveSpec {
+        mode,
+        stiffness: p.positive(VR_DRIVE_TORSIONAL_STIFFNESS, "drive.torsional_stiffness")?,
+        damping: p.non_negative(VR_DRIVE_TORSIONAL_DAMPING, "drive.torsional_damping")?,
+        load_inertia: p.non_negative(VR_LOAD_INERTIA, "load.inertia")?,
     })
 }
 

@@ -1,21 +1,23 @@
 //! The rotor's dynamic state ([`SimState`]) as bytes, through the layer's one codec
 //! (`fmi/bytes.rs`): bit-identical round trip, every size and field checked.
 //!
-//! Layout, little endian: tag `"HGRS"`, version u32 = 2, DOF count n u64, reduced
+//! Layout, little endian: tag `"HGRS"`, version u32 = 3, DOF count n u64, reduced
 //! coordinates r u64; f64 time, driver_angle, last_step, torque, speed, torque_rate,
-//! speed_rate; u64 steps; f64 gyro_speed; then q, q̇, q̈ (n f64 each) and the reduced
-//! η, η̇, η̈ (r each, r = 0 without a modal reduction).
+//! speed_rate, load_torque, load_torque_rate; u64 steps; f64 gyro_speed; then q, q̇, q̈
+//! (n f64 each) and the reduced η, η̇, η̈ (r each, r = 0 without a modal reduction).
+//! Version 3 added the load torque and its rate (drive modes); the speed and its rate
+//! are states of the torque-driven mode.
 
 use crate::fmi::bytes::{Reader, Writer};
 use crate::simulation::{Inputs, SimState};
 
 /// Format tag and version of the encoded state.
 const STATE_TAG: [u8; 4] = *b"HGRS";
-const STATE_VERSION: u32 = 2;
+const STATE_VERSION: u32 = 3;
 /// Header: tag, version, n, r.
 pub(super) const STATE_HEADER: usize = 4 + 4 + 8 + 8;
 /// The scalars after the header (the step count among them).
-const STATE_SCALARS: usize = 9;
+const STATE_SCALARS: usize = 11;
 
 /// Size in bytes of the encoded state of an `n`-DOF model with `r` reduced coordinates.
 pub fn encoded_state_len(n: usize, r: usize) -> usize {
@@ -53,6 +55,8 @@ pub fn encode_state(state: &SimState, out: &mut Vec<u8>) {
         inputs.speed,
         inputs.torque_rate,
         inputs.speed_rate,
+        inputs.load_torque,
+        inputs.load_torque_rate,
     ] {
         w.f64(x);
     }
@@ -102,7 +106,7 @@ pub fn decode_state(bytes: &[u8], n: usize, r: usize) -> Result<SimState, String
             bytes.len()
         ));
     }
-    let mut scalars = [0.0; 7];
+    let mut scalars = [0.0; 9];
     for (k, x) in scalars.iter_mut().enumerate() {
         *x = finite(b.f64("scalar")?, k)?;
     }
@@ -114,9 +118,11 @@ pub fn decode_state(bytes: &[u8], n: usize, r: usize) -> Result<SimState, String
         speed,
         torque_rate,
         speed_rate,
+        load_torque,
+        load_torque_rate,
     ] = scalars;
     let steps = b.u64("step count")?;
-    let gyro_speed = finite(b.f64("gyro speed")?, 8)?;
+    let gyro_speed = finite(b.f64("gyro speed")?, 10)?;
     let state = SimState {
         time,
         driver_angle,
@@ -126,7 +132,8 @@ pub fn decode_state(bytes: &[u8], n: usize, r: usize) -> Result<SimState, String
             speed,
             torque_rate,
             speed_rate,
-            ..Default::default()
+            load_torque,
+            load_torque_rate,
         },
         steps,
         q: b.f64s(n, "q")?,

@@ -15,6 +15,8 @@
 //! - `dense.rs`: the reference, re-forming and LU-factoring the whole system every step
 //!   (the paper's algorithm), sharing no solver code with the fast paths: their oracle;
 //! - `setup.rs`: assembly, natural frequencies, Rayleigh band, automatic Δt, the start;
+//!   `validity.rs`: the start's checks against the model's assumptions;
+//!   `drive.rs`: the drive modes' loads and the torque-driven frame;
 //!   `outputs.rs`: the quantities the FMU reports.
 
 use std::cell::OnceCell;
@@ -41,6 +43,7 @@ mod fast;
 mod outputs;
 mod reduced;
 mod setup;
+mod validity;
 mod varying;
 
 use constant::{Constant, permute};
@@ -48,6 +51,7 @@ use drive::Drive;
 use fast::FullPath;
 pub use outputs::Outputs;
 use reduced::ReducedPath;
+pub use validity::{SMALL_ANGLE, Validity};
 use varying::Unbalance;
 
 /// Which linear solver advances the state.
@@ -197,10 +201,18 @@ pub enum SetupError {
     },
 }
 
+/// Internal steps per mesh period of the automatic `solver.dt` at the current speed.
+const AUTO_STEPS_PER_MESH_PERIOD: f64 = 20.0;
+/// Fewer steps per mesh period than this with an explicit `solver.dt` get a warning.
+const MIN_STEPS_PER_MESH_PERIOD: f64 = 10.0;
+/// Finest automatic level Δt0 / 2^k.
+const MAX_STEP_LEVEL: f64 = 16.0;
+
 /// The geared-rotor simulation.
 #[derive(Debug, Clone)]
 pub struct Simulation {
     sys: System,
+    /// `solver.dt`, or the automatic Δt0 of the start speed: the largest internal step.
     dt: f64,
     rayleigh: Rayleigh,
     /// Natural frequencies of the coupled system at the start speed (mean mesh) \[Hz\].
@@ -210,6 +222,11 @@ pub struct Simulation {
     state: SimState,
     /// The physical state in model order, derived on demand.
     physical: OnceCell<SimState>,
+    /// The static state's checks against the model's assumptions.
+    validity: Validity,
+    /// Warnings not yet taken, and whether the explicit-step warning was given.
+    warnings: Vec<String>,
+    dt_warned: bool,
 }
 
 /// What stays fixed while the state advances.
@@ -255,7 +272,8 @@ impl Simulation {
         &self.sys.options
     }
 
-    /// The internal step actually used \[s\] (resolved from `options.dt`).
+    /// The largest internal step \[s\]: `options.dt`, or the automatic Δt0 of the start speed
+    /// (finer levels follow the speed, [`Simulation::step_limit`]).
     pub fn dt(&self) -> f64 {
         self.dt
     }
@@ -409,8 +427,10 @@ impl Simulation {
         Ok(())
     }
 
-    /// Advance to `t_end` with equal internal steps ≤ dt that land exactly on it. On error
-    /// the state is the one before the failing internal step.
+    /// Advance to `t_end` with equal internal steps that land exactly on it, each ≤ the
+    /// step limit ([`Simulation::step_limit`]); when the speed outgrows the limit within the
+    /// span (torque-driven run-up), the rest is re-planned at the finer level. On error the
+    /// state is the one before the failing internal step.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), StepError> {
         let span = t_end - self.state.time;
         if !span.is_finite() || span < 0.0 {
@@ -422,21 +442,94 @@ impl Simulation {
         if span == 0.0 {
             return Ok(());
         }
-        let steps = (span / self.dt * (1.0 - 1e-12)).ceil().max(1.0) as u64;
-        let mut h = span / steps as f64;
-        // Communication points t + H computed by a master differ from H by rounding; reuse
-        // the previous internal step (and its factorization) when it matches to 1e-9.
-        if (h - self.state.last_step).abs() <= 1e-9 * self.state.last_step {
-            h = self.state.last_step;
-        }
-        self.state_mut().last_step = h;
-        for k in 0..steps {
-            self.step(h)?;
-            if k + 1 == steps {
-                self.state_mut().time = t_end;
+        self.check_explicit_step();
+        let auto = self.sys.options.dt == 0.0;
+        loop {
+            let span = t_end - self.state.time;
+            let limit = self.step_limit(span);
+            let steps = (span / limit * (1.0 - 1e-12)).ceil().max(1.0) as u64;
+            let mut h = span / steps as f64;
+            // Communication points t + H computed by a master differ from H by rounding;
+            // reuse the previous internal step (and its factorization) when it matches to
+            // 1e-9.
+            if (h - self.state.last_step).abs() <= 1e-9 * self.state.last_step {
+                h = self.state.last_step;
+            }
+            self.state_mut().last_step = h;
+            for k in 0..steps {
+                self.step(h)?;
+                if k + 1 == steps {
+                    self.state_mut().time = t_end;
+                    return Ok(());
+                }
+                if auto && self.step_limit(t_end - self.state.time) < limit {
+                    break;
+                }
             }
         }
-        Ok(())
+    }
+
+    /// The largest internal step for the coming `span` [s]: `solver.dt`, or in automatic
+    /// mode the level Δt0 / 2^k (k ≥ 0) that keeps 20 steps per mesh period at the largest
+    /// speed the span reaches at the current rate, |Ω| + |Ω̇| span. Each level is a factored
+    /// matrix of its own; at constant speed the level stays Δt0.
+    pub fn step_limit(&self, span: f64) -> f64 {
+        if self.sys.options.dt > 0.0 {
+            return self.dt;
+        }
+        let inputs = &self.state.inputs;
+        let speed = inputs
+            .speed
+            .abs()
+            .max((inputs.speed + inputs.speed_rate * span).abs());
+        let needed = 1.0 / (AUTO_STEPS_PER_MESH_PERIOD * self.mesh_frequency(speed));
+        if needed.is_nan() || self.dt <= needed {
+            return self.dt;
+        }
+        let k = (self.dt / needed).log2().ceil().min(MAX_STEP_LEVEL);
+        self.dt / 2f64.powi(k as i32)
+    }
+
+    /// Mesh frequency z1 |Ω| / 2π at driver speed Ω [rad/s] \[Hz\] (0 without a gear pair).
+    fn mesh_frequency(&self, speed: f64) -> f64 {
+        self.sys
+            .model
+            .mesh
+            .as_ref()
+            .map_or(0.0, |m| m.z1 * speed.abs() / std::f64::consts::TAU)
+    }
+
+    /// An explicit `solver.dt` with fewer than [`MIN_STEPS_PER_MESH_PERIOD`] steps per mesh
+    /// period at the current speed aliases the mesh stiffness: warn once.
+    fn check_explicit_step(&mut self) {
+        if self.sys.options.dt == 0.0 || self.dt_warned {
+            return;
+        }
+        let f = self.mesh_frequency(self.state.inputs.speed);
+        let per_period = 1.0 / (f * self.dt);
+        if f > 0.0 && per_period < MIN_STEPS_PER_MESH_PERIOD {
+            self.dt_warned = true;
+            self.warnings.push(format!(
+                "solver.dt = {:e} s gives {per_period:.2} internal steps per mesh period at \
+                 {:.1} rpm (mesh frequency {f:.1} Hz), fewer than {MIN_STEPS_PER_MESH_PERIOD}: \
+                 the time-varying mesh stiffness is aliased; use solver.dt = 0 (automatic) or \
+                 at most {:e} s",
+                self.dt,
+                self.state.inputs.speed.abs() * 30.0 / std::f64::consts::PI,
+                1.0 / (MIN_STEPS_PER_MESH_PERIOD * f)
+            ));
+        }
+    }
+
+    /// The static state's checks against the model's assumptions (at the start).
+    pub fn validity(&self) -> &Validity {
+        &self.validity
+    }
+
+    /// Warnings since the last call (validity of the configuration at the start, an
+    /// aliasing `solver.dt`), each once.
+    pub fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
     }
 
     /// One Newmark step of size h \[s\]: inputs ramped by their rates, φ1 += Ωh + ½Ω̇h².

@@ -10,6 +10,7 @@ use super::dense::acceleration;
 use super::drive::Drive;
 use super::fast::FullPath;
 use super::reduced::{self, ReducedPath, attachment_dofs};
+use super::validity::Validity;
 use super::varying::Unbalance;
 use super::{
     InitialCondition, Inputs, Path, SetupError, SimState, Simulation, SimulationOptions, System,
@@ -208,6 +209,12 @@ impl Simulation {
                 gyro_speed: speed,
             },
             physical: OnceCell::new(),
+            validity: Validity {
+                centre_distance: None,
+                rotation: (0.0, 1),
+            },
+            warnings: Vec::new(),
+            dt_warned: false,
         };
         sim.start()?;
         Ok(sim)
@@ -223,19 +230,29 @@ impl Simulation {
     /// torque-driven mode the quasi-static state of the accelerating train), then the
     /// consistent acceleration.
     fn start(&mut self) -> Result<(), SetupError> {
-        if self.sys.options.initial == InitialCondition::Static {
-            let inputs = self.state.inputs;
-            match &self.path {
-                Path::Full(_) => {
-                    let q = self.sys.start_solution(&inputs)?;
+        // The static (or quasi-static) state under the initial inputs: the start, and what
+        // the validity of the configuration is judged on.
+        let inputs = self.state.inputs;
+        let statics = match &self.path {
+            Path::Full(_) => {
+                let q = self.sys.start_solution(&inputs)?;
+                if self.sys.options.initial == InitialCondition::Static {
                     self.state.q = permute(&q, &self.sys.constant.perm);
                 }
-                Path::Reduced(red) => {
-                    let eta = red.static_coordinates(&self.sys, &inputs)?;
+                q
+            }
+            Path::Reduced(red) => {
+                let eta = red.static_coordinates(&self.sys, &inputs)?;
+                let mut st = self.state.clone();
+                st.modal[..eta.len()].copy_from_slice(&eta);
+                if self.sys.options.initial == InitialCondition::Static {
                     self.state.modal[..eta.len()].copy_from_slice(&eta);
                 }
+                red.physical(&st, &self.sys.constant.perm).q
             }
-        }
+        };
+        self.validity = Validity::of(&self.sys.model, &statics);
+        self.warnings = self.validity.warnings(&self.sys.model);
         // The torque-driven frame starts with the train's acceleration uᵀF / J0.
         let drive = &self.sys.drive;
         if drive.mode == DriveMode::Torque {

@@ -35,7 +35,9 @@ pub fn instance(init: bool) -> fmi2Component {
             let vr = helical_gear_rotor::rotor_fmu::variables::VR_SHAFT_ELEMENTS;
             assert_eq!(fmi2SetInteger(c, &vr, 1, &2), fmi2Status::fmi2OK);
             assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
-            assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);
+            // fmi2Warning: the paper's slender shafts give validity warnings.
+            let exit = fmi2ExitInitializationMode(c);
+            assert!(matches!(exit, fmi2Status::fmi2OK | fmi2Status::fmi2Warning));
         }
         c
     }
@@ -118,11 +120,15 @@ pub fn deserialize_state(data: &[u8]) -> u8 {
             // a second instance, so that the long-lived one keeps its state
             let d = instance(false);
             let r = fmi2SetFMUstate(d, s);
+            // fmi2Warning: the model rebuilt for the state reports its validity warnings.
             assert!(
-                matches!(r, fmi2Status::fmi2OK | fmi2Status::fmi2Error),
+                matches!(
+                    r,
+                    fmi2Status::fmi2OK | fmi2Status::fmi2Warning | fmi2Status::fmi2Error
+                ),
                 "{r:?}"
             );
-            if r == fmi2Status::fmi2OK {
+            if r != fmi2Status::fmi2Error {
                 depth = 2;
                 let mut t = 0.0;
                 let _ = fmi2GetRealStatus(d, fmi2LastSuccessfulTime, &mut t);

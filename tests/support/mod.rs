@@ -12,6 +12,17 @@ pub use helical_gear_rotor::rotor_fmu::variables::*;
 pub use std::ffi::{CStr, CString, c_char, c_void};
 pub use std::sync::{Arc, Mutex, OnceLock};
 
+/// What fmi2ExitInitializationMode returns for the paper's case: fmi2Warning, after the
+/// two validity warnings (the static load moves the gear centres apart beyond the working
+/// depth; the static rotation leaves the small-angle range; docs/model.md#validity-warnings).
+pub const PAPER_INIT: fmi2Status = fmi2Warning;
+
+/// Whether `s` is the status of a successful initialization (with or without validity
+/// warnings).
+pub fn initialized(s: fmi2Status) -> bool {
+    s == fmi2OK || s == fmi2Warning
+}
+
 /// This package's FMU library, loaded once.
 pub fn api() -> &'static Api {
     load_api("libhelical_gear_rotor.so")
@@ -66,12 +77,8 @@ impl Fmu {
         unsafe {
             assert_eq!((a.fmi2SetupExperiment)(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
             assert_eq!((a.fmi2EnterInitializationMode)(self.c), fmi2OK);
-            assert_eq!(
-                (a.fmi2ExitInitializationMode)(self.c),
-                fmi2OK,
-                "{}",
-                self.sink.dump()
-            );
+            let status = (a.fmi2ExitInitializationMode)(self.c);
+            assert!(initialized(status), "{status:?}: {}", self.sink.dump());
         }
     }
     pub fn get(&self, vrs: &[u32]) -> Result<Vec<f64>, fmi2Status> {

@@ -1,6 +1,6 @@
 //! FMU states: the instance as a [`Snapshot`] and back (fmi2GetFMUstate/SetFMUstate).
 
-use super::{Instance, OK};
+use super::Instance;
 use crate::fmi::error::{FmiError, FmiResult};
 use crate::fmi::model::BuildEnv;
 use crate::fmi::model::FmuModel;
@@ -117,6 +117,7 @@ impl<M: FmuModel> Instance<M> {
             && matches!(mode, Mode::Instantiated | Mode::InitializationMode);
         self.last_step_failed = false;
         self.event(&format!("FMU state restored (t = {})", self.time));
-        OK
+        // A model rebuilt for the state reports its configuration's warnings here.
+        Ok(self.log_warnings())
     }
 }

@@ -229,7 +229,24 @@ impl<M: FmuModel> Instance<M> {
         self.last_successful_time = self.start_time;
         self.mode = Mode::StepComplete;
         self.event(&format!("initialized at t = {}", self.time));
-        OK
+        Ok(self.log_warnings())
+    }
+
+    /// Logs the model's pending warnings with status fmi2Warning; the status a call that
+    /// succeeded returns (fmi2Warning if there were any).
+    fn log_warnings(&mut self) -> fmi2Status {
+        let warnings = self
+            .model
+            .as_mut()
+            .map_or_else(Vec::new, |m| m.take_warnings());
+        for w in &warnings {
+            self.log(fmi2Status::fmi2Warning, w);
+        }
+        if warnings.is_empty() {
+            fmi2Status::fmi2OK
+        } else {
+            fmi2Status::fmi2Warning
+        }
     }
 
     pub fn terminate(&mut self) -> FmiResult {

@@ -126,7 +126,7 @@ impl<M: FmuModel> Instance<M> {
                 self.last_successful_time = t1;
                 self.inputs.iter_mut().for_each(|i| i.slope = 0.0);
                 self.last_step_failed = false;
-                OK
+                Ok(self.log_warnings())
             }
             Err(failure) => {
                 if let Err(e) = model.restore_state(&self.rollback) {
