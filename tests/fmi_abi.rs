@@ -1088,3 +1088,70 @@ fn an_aliasing_solver_dt_warns_once_naming_both_numbers() {
     assert_eq!(g.step(0.0, 1e-3), fmi2OK);
     assert_eq!(g.sink.lines().len(), n);
 }
+
+#[test]
+fn torque_driven_fmu_integrates_its_own_speed() {
+    // Through the C ABI: drive.mode 1 from 1,000 rpm under 126 N·m against a load torque of
+    // 150 N·m with 0.5 kg·m² on the load. The library's rigid-train reference
+    // (tests/drive_modes.rs) gives J_eq = 0.13943 + 0.5·(17/60)² kg·m²; here the ports:
+    // the speed rises at a = (126 − 150·17/60)/J_eq, input_speed set later is ignored, the
+    // state round trip carries the speed.
+    let f = new_fmu();
+    let a = api();
+    unsafe {
+        assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK);
+    }
+    assert_eq!(set_int(&f, VR_DRIVE_MODE, 1), fmi2OK);
+    assert_eq!(f.set(VR_LOAD_INERTIA, 0.5), fmi2OK);
+    assert_eq!(f.set(VR_INPUT_SPEED, 1000.0), fmi2OK);
+    assert_eq!(f.set(VR_LOAD_TORQUE, 150.0), fmi2OK);
+    unsafe {
+        assert_eq!((a.fmi2ExitInitializationMode)(f.c), PAPER_INIT);
+    }
+    let ratio = 17.0 / 60.0;
+    let j = 0.139_432_999_665_597_6 + 0.5 * ratio * ratio;
+    let accel = (126.0 - 150.0 * ratio) / j * 30.0 / std::f64::consts::PI; // rpm/s
+    let h = 1e-3;
+    let mut state = None;
+    let mut handed = 0.0;
+    for k in 0..200 {
+        // A master that keeps writing its own speed: ignored in mode 1.
+        assert_eq!(f.set(VR_INPUT_SPEED, 5000.0), fmi2OK);
+        assert_eq!(f.step(k as f64 * h, h), fmi2OK, "{}", f.sink.dump());
+        if k == 99 {
+            state = Some(f.get_state());
+        }
+        if k >= 100 {
+            handed += f.get(&[VR_OUTPUT_TORQUE]).unwrap()[0] / 100.0;
+        }
+    }
+    let v = f
+        .get(&[
+            VR_DRIVE_SPEED,
+            VR_LOAD_SPEED,
+            VR_DRIVE_TORQUE,
+            VR_OUTPUT_TORQUE,
+        ])
+        .unwrap();
+    let expected = 1000.0 + accel * 0.2;
+    eprintln!(
+        "mode 1 through the ABI: drive.speed {:.3} rpm (rigid {expected:.3}), load.speed {:.3}, drive.torque {}, output_torque {:.3}",
+        v[0], v[1], v[2], v[3]
+    );
+    // The drive node vibrates torsionally about the rigid speed by ±0.3 rad/s (±3 rpm).
+    assert!((v[0] - expected).abs() < 5.0, "{v:?}");
+    assert!((v[1] / ratio - expected).abs() < 5.0, "{v:?}");
+    assert_eq!(v[2], 126.0, "drive.torque is the input in mode 1");
+    // output_torque = T_L + J_L α_L, α_L = a·z1/z2; the node's torsional vibration makes
+    // each sample noisy (±20 N·m), the mean over 0.1 s is the rigid value.
+    let alpha = accel * std::f64::consts::PI / 30.0 * ratio;
+    let rigid = 150.0 + 0.5 * alpha;
+    eprintln!("output_torque mean {handed:.3} N·m, rigid {rigid:.3}");
+    assert!((handed - rigid).abs() < 0.01 * rigid, "{handed} vs {rigid}");
+    // The restored state continues from its own speed, not from any input.
+    let s = state.unwrap();
+    assert_eq!(unsafe { (a.fmi2SetFMUstate)(f.c, s) }, fmi2OK);
+    let back = f.get(&[VR_DRIVE_SPEED]).unwrap()[0];
+    assert!((back - (1000.0 + accel * 0.1)).abs() < 5.0, "{back}");
+    f.free_state(s);
+}
