@@ -1,26 +1,23 @@
-"""Co-simulation of the DC motor FMU (DcMotorPI) driving the rotor FMU (HelicalGearRotor).
+"""Two-way co-simulation of the DC motor FMU (DcMotorPI) and the rotor FMU (HelicalGearRotor).
 
 Run:  .venv/bin/python -m fmu_scripts.cosim_motor [--short] [--out out/cosim]
 from the repository root (builds target/fmu/HelicalGearRotor.fmu and DcMotorPI.fmu when
 missing; $HGR_FMU selects another rotor FMU).
 
-Fixed communication step h (default 1e-4 s), Jacobi exchange at every step:
-  motor.torque            -> rotor.input_torque   [N.m]   drive torque on shaft 1
-  motor.speed             -> rotor.input_speed    [rpm]   nominal rotation of the rotor
-  T_L(n) + step           -> motor.load_torque    [N.m]   process load reflected to the motor
-  rotor.output_torque*z1/z2  monitored: the transmitted torque reflected to the motor
-
-Why the motor's load is the process law and not rotor.output_torque*z1/z2: the rotor FMU
-prescribes its nominal rotation from input_speed and ends in a torsional spring to a frame
-turning at that speed, so output_torque is the transmitted torque, a low-pass copy of
-input_torque. Fed back as the load it would cancel the motor's accelerating torque and the
-motor could never run up. The process load (T_L = T_nom (n/n_nom)^2, 126 N.m at
-10,000 rpm, plus a load step) is what the load coupling transmits at steady state; the
-master checks that output_torque*z1/z2 agrees with the motor torque there. The rigid-body
-inertia of the gear train and load is in the motor's J.
+The rotor runs torque-driven (drive.mode = 1): the train's rotation is the rotor's state,
+driven by the motor's torque and braked by the driven machine. The motor's own rotor
+inertia J_m sits at the rotor's node 1 (drive.inertia = motor.J) and the motor takes its
+speed from the rotor (motor.speed_input = 1), so each inertia is in one place and the motor
+feels the whole train. Fixed communication step h (default 1e-4 s), Jacobi exchange:
+  motor.torque            -> rotor.input_torque   [N.m]   shaft torque k_t i - b w at node 1
+  rotor.drive.speed       -> motor.shaft_speed    [rpm]   the motor's speed is the rotor's
+  T_L(rotor.load.speed)   -> rotor.load_torque    [N.m]   the driven machine's load law
+The load law is a fan/pump T_L = T_L,nom (n_L / n_L,nom)^2 with T_L,nom = 126 N.m z2/z1 at
+the paper's driven speed 10,000 z1/z2 rpm, plus a load step; the driven machine has
+J_L = 0.3 kg.m2 (load.inertia). The automatic solver.dt follows the speed.
 
 Scenario (full, 3.2 s): set-point 0 -> 2500 rpm in 1.2 s (slowly through the first lateral
-critical speeds, 863 / 1220 / 1750 rpm), 2500 -> 10,000 rpm in 0.8 s, hold; +25 N.m load
+critical speeds, 863 / 1220 / 1750 rpm), 2500 -> 10,000 rpm in 0.8 s, hold; +25 % load
 step at 2.6 s. --short (CI, 1.6 s): 0 -> 2500 rpm in 1.2 s, hold, load step at 1.35 s.
 Plots and summary.json go to --out.
 """
@@ -39,13 +36,17 @@ from fmu_scripts.hgr.variables import TORQUE as T_NOM
 from fmu_scripts.hgr.variables import Z1, Z2
 
 CRITICAL_RPM = (863.0, 1220.0, 1750.0)
+J_MOTOR = 0.02  # the motor's own rotor inertia [kg.m2] (motor.J and the rotor's drive.inertia)
+J_LOAD = 0.3    # the driven machine's inertia [kg.m2] (load.inertia)
+T_LOAD_NOM = T_NOM * Z2 / Z1  # load torque at the nominal driven speed [N.m]
+N_LOAD_NOM = N_NOM * Z1 / Z2  # nominal driven speed [rpm]
 
 
 def scenario(short):
     if short:
-        return dict(t_end=1.6, points=[(0.0, 0.0), (1.2, 2500.0)], step_time=1.35, step=25.0)
+        return dict(t_end=1.6, points=[(0.0, 0.0), (1.2, 2500.0)], step_time=1.35, step=0.25)
     return dict(t_end=3.2, points=[(0.0, 0.0), (1.2, 2500.0), (2.0, 10000.0)],
-                step_time=2.6, step=25.0)
+                step_time=2.6, step=0.25)
 
 
 def setpoint(points, t):
@@ -53,8 +54,11 @@ def setpoint(points, t):
     return float(np.interp(t, ts, ns))
 
 
-def process_load(n_rpm, t, sc):
-    return T_NOM * (n_rpm / N_NOM) ** 2 + (sc["step"] if t >= sc["step_time"] else 0.0)
+def process_load(n_load_rpm, t, sc):
+    """The driven machine's resisting torque at its speed n_load_rpm [N.m]: the square law
+    through the nominal point, raised by the load step."""
+    law = T_LOAD_NOM * (n_load_rpm / N_LOAD_NOM) ** 2
+    return law * (1.0 + (sc["step"] if t >= sc["step_time"] else 0.0))
 
 
 def moving(x, t, half):
@@ -97,7 +101,7 @@ def _run(rotor, rv, motor, mv, sc, h, progress):
     """The master loop of scenario sc over two instantiated FMUs (value references rv, mv
     by name); returns the recorded signals and the wall time [s]."""
     n_steps = int(round(sc["t_end"] / h))
-    keys = ["t", "setpoint", "speed", "torque", "current", "voltage", "load",
+    keys = ["t", "setpoint", "speed", "load_speed", "torque", "current", "voltage", "load",
             "gear1_y", "gear1_z", "output_torque", "stress"]
     rec = {k: np.empty(n_steps + 1) for k in keys}
     wall = time.time()
@@ -105,28 +109,31 @@ def _run(rotor, rv, motor, mv, sc, h, progress):
         s.setupExperiment(startTime=0.0, stopTime=sc["t_end"])
         s.enterInitializationMode()
     n0 = setpoint(sc["points"], 0.0)
-    # The internal step is fixed for the whole run-up (auto would use the start speed).
-    rotor.setReal([rv["solver.dt"], rv["input_speed"], rv["input_torque"]],
-                  [1.7647e-5, n0, 0.0])
-    motor.setReal([mv["speed_start"], mv["speed_setpoint"], mv["load_torque"]],
-                  [n0, n0, process_load(n0, 0.0, sc)])
+    rotor.setInteger([rv["drive.mode"]], [1])
+    rotor.setReal([rv["drive.inertia"], rv["load.inertia"], rv["input_speed"],
+                   rv["input_torque"], rv["load_torque"]],
+                  [J_MOTOR, J_LOAD, n0, 0.0, process_load(n0 * Z1 / Z2, 0.0, sc)])
+    motor.setInteger([mv["motor.speed_input"]], [1])
+    motor.setReal([mv["motor.J"], mv["speed_start"], mv["speed_setpoint"], mv["shaft_speed"]],
+                  [J_MOTOR, n0, n0, n0])
     for s in (rotor, motor):
         s.exitInitializationMode()
-    m_out = [mv["torque"], mv["speed"], mv["current"], mv["voltage"]]
-    r_out = [rv["gear1.y"], rv["gear1.z"], rv["output_torque"], rv["stress.von_mises_max"]]
+    m_out = [mv["torque"], mv["current"], mv["voltage"]]
+    r_out = [rv["drive.speed"], rv["load.speed"], rv["gear1.y"], rv["gear1.z"],
+             rv["output_torque"], rv["stress.von_mises_max"]]
     for k in range(n_steps + 1):
         t = k * h
-        torque, speed, current, voltage = motor.getReal(m_out)
-        y, z, out_t, stress = rotor.getReal(r_out)
+        torque, current, voltage = motor.getReal(m_out)
+        speed, load_speed, y, z, out_t, stress = rotor.getReal(r_out)
         sp = setpoint(sc["points"], t)
-        load = process_load(speed, t, sc)
-        for key, v in zip(keys, [t, sp, speed, torque, current, voltage, load, y, z,
-                                 out_t, stress]):
+        load = process_load(load_speed, t, sc)
+        for key, v in zip(keys, [t, sp, speed, load_speed, torque, current, voltage, load,
+                                 y, z, out_t, stress]):
             rec[key][k] = v
         if k == n_steps:
             break
-        rotor.setReal([rv["input_torque"], rv["input_speed"]], [torque, speed])
-        motor.setReal([mv["speed_setpoint"], mv["load_torque"]], [sp, load])
+        rotor.setReal([rv["input_torque"], rv["load_torque"]], [torque, load])
+        motor.setReal([mv["speed_setpoint"], mv["shaft_speed"]], [sp, speed])
         rotor.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         motor.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         if progress and k % 2000 == 0:
@@ -134,6 +141,7 @@ def _run(rotor, rv, motor, mv, sc, h, progress):
     for s in (rotor, motor):
         s.terminate()
     rec["wall_s"] = time.time() - wall
+    rec["rotor_warnings"] = rotor.warnings()
     return rec
 
 
@@ -146,9 +154,10 @@ def summarize(rec):
     ramp_end = sc["points"][-1][0]
     sel = (t <= ramp_end) & (n > 300.0) & (n < 3000.0)
     i = np.nonzero(sel)[0][np.argmax(rec["orbit_env"][sel])]
-    # the lowest torsional mode is at 6.4 Hz: average over two of its periods
-    end = t >= t[-1] - 0.3
-    ratio = rec["output_torque"][end].mean() * Z1 / Z2 / rec["torque"][end].mean()
+    # At the hold the train is steady: the motor's mean torque carries the load reflected to
+    # it, T_m = T_L z1/z2 (averaged over the last 0.2 s).
+    end = t >= t[-1] - 0.2
+    ratio = rec["load"][end].mean() * Z1 / Z2 / rec["torque"][end].mean()
     return dict(
         run_up_time_s=run_up,
         target_rpm=target,
@@ -160,10 +169,12 @@ def summarize(rec):
         final_setpoint_rpm=float(sp[-1]),
         final_speed_error=float(abs(n[-1] - sp[-1]) / sp[-1]),
         final_torque_Nm=float(rec["torque"][-1]),
-        reflected_output_torque_over_motor_torque=float(ratio),
+        reflected_load_over_motor_torque=float(ratio),
+        final_load_speed_rpm=float(rec["load_speed"][-1]),
         max_voltage_V=float(rec["voltage"].max()),
         max_stress_Pa=float(rec["stress"].max()),
         wall_s=float(rec["wall_s"]),
+        rotor_warnings=rec["rotor_warnings"],
     )
 
 
@@ -175,7 +186,8 @@ def plot(rec, out):
     t = rec["t"]
     fig, ax = plt.subplots(figsize=(8, 4))
     ax.plot(t, rec["setpoint"], "--", label="set-point")
-    ax.plot(t, rec["speed"], label="motor speed")
+    ax.plot(t, rec["speed"], label="drive.speed (motor)")
+    ax.plot(t, rec["load_speed"] * Z2 / Z1, lw=0.8, label="load.speed z2/z1")
     for c in CRITICAL_RPM:
         ax.axhline(c, color="0.8", lw=0.8)
     ax.set(xlabel="t [s]", ylabel="speed [rpm]", title="Run-up: set-point vs actual")
@@ -185,9 +197,9 @@ def plot(rec, out):
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 4))
-    ax.plot(t, rec["torque"], label="motor torque k_t i")
-    ax.plot(t, rec["load"], label="process load (to motor)")
-    ax.plot(t, rec["output_torque"] * Z1 / Z2, lw=0.8, label="rotor output_torque z1/z2")
+    ax.plot(t, rec["torque"], label="motor shaft torque -> input_torque")
+    ax.plot(t, rec["load"] * Z1 / Z2, label="load_torque z1/z2")
+    ax.plot(t, rec["output_torque"] * Z1 / Z2, lw=0.6, label="output_torque z1/z2 (T_L + J_L a_L)")
     ax.set(xlabel="t [s]", ylabel="torque [N.m]", title="Torques on the motor shaft")
     ax.legend()
     fig.tight_layout()
@@ -202,7 +214,7 @@ def plot(rec, out):
     a2.plot(rec["speed"], rec["orbit_env"] * 1e6)
     for c in CRITICAL_RPM:
         a2.axvline(c, color="0.7", lw=0.8, ls="--")
-    a2.set(xlabel="motor speed [rpm]", ylabel="envelope [µm]",
+    a2.set(xlabel="drive speed [rpm]", ylabel="envelope [µm]",
            title="gear 1 orbit amplitude vs speed (dashed: 1X critical speeds)")
     fig.tight_layout()
     fig.savefig(out / "orbit_amplitude.png", dpi=120)

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearRotor" guid="{04a92d1e-f546-dc58-f688-5264ebc08851}" description="Helical-gear rotor-bearing system: two 6-DOF Timoshenko shafts, helical mesh with time-varying stiffness, anisotropic bearings, eccentric masses, Newmark integration" author="helical-gear-rotor project" version="0.1.0" generationTool="helical-gear-rotor (hand-written modelDescription)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearRotor" guid="{f5de359e-7594-d1f8-c6c6-eb9989e9ae7c}" description="Helical-gear rotor-bearing system: two 6-DOF Timoshenko shafts, helical mesh with time-varying stiffness, anisotropic bearings, eccentric masses, Newmark integration" author="helical-gear-rotor project" version="0.1.0" generationTool="helical-gear-rotor (hand-written modelDescription)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HelicalGearRotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -130,6 +130,7 @@
     <!-- 97 --><ScalarVariable name="drive.torsional_stiffness" valueReference="339" description="Torsional stiffness of the drive coupling from node 1 to the speed source (drive.mode 2; > 0)" causality="parameter" variability="fixed"><Real unit="N.m/rad" start="1e7"/></ScalarVariable>
     <!-- 98 --><ScalarVariable name="drive.torsional_damping" valueReference="340" description="Torsional damping of the drive coupling (drive.mode 2)" causality="parameter" variability="fixed"><Real unit="N.m.s/rad" min="0" start="0"/></ScalarVariable>
     <!-- 99 --><ScalarVariable name="load.inertia" valueReference="341" description="Inertia of the driven machine at the last node of shaft 2 (every drive.mode)" causality="parameter" variability="fixed"><Real unit="kg.m2" min="0" start="0"/></ScalarVariable>
+    <!-- 100 --><ScalarVariable name="drive.inertia" valueReference="342" description="Inertia of the driving machine (a motor's rotor) at node 1 (every drive.mode; with a motor FMU in torque-driven coupling, the motor's own rotor inertia)" causality="parameter" variability="fixed"><Real unit="kg.m2" min="0" start="0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

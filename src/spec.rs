@@ -202,8 +202,9 @@ impl DriveMode {
 }
 
 /// The drive and the driven machine: the mode, the drive coupling of the speed-driven mode
-/// (a torsional spring–damper from the drive node to the speed source) and the driven
-/// machine's inertia at the load node (the load coupling's node).
+/// (a torsional spring–damper from the drive node to the speed source), the driving
+/// machine's inertia at the drive node (a motor's rotor) and the driven machine's at the
+/// load node (the load coupling's node).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct DriveSpec {
@@ -212,6 +213,8 @@ pub struct DriveSpec {
     pub stiffness: f64,
     /// Drive coupling damping \[N·m·s/rad\] (speed-driven mode).
     pub damping: f64,
+    /// Inertia of the driving machine at the drive node \[kg·m²\] (every mode).
+    pub drive_inertia: f64,
     /// Inertia of the driven machine at the load node \[kg·m²\] (every mode).
     pub load_inertia: f64,
 }
@@ -225,6 +228,7 @@ impl Default for DriveSpec {
             mode: DriveMode::Dynamometer,
             stiffness: 1e7,
             damping: 0.0,
+            drive_inertia: 0.0,
             load_inertia: 0.0,
         }
     }
@@ -658,13 +662,12 @@ impl RotorSpec {
         }
         check_node(Field::DriveNode, self.drive_node)?;
         let d = &self.drive;
-        check(
-            Field::Drive {
-                name: "load_inertia",
-            },
-            d.load_inertia,
-            Rule::NonNegative,
-        )?;
+        for (name, value) in [
+            ("drive_inertia", d.drive_inertia),
+            ("load_inertia", d.load_inertia),
+        ] {
+            check(Field::Drive { name }, value, Rule::NonNegative)?;
+        }
         if d.mode == DriveMode::Speed {
             check(
                 Field::Drive { name: "stiffness" },

@@ -44,7 +44,8 @@ fn j_eq(spec: &RotorSpec) -> f64 {
     }
     let load = spec.load_coupling.as_ref().unwrap().node;
     let r_load = spec.speed_ratio(spec.shaft_of_node(load).unwrap());
-    j + r_load.powi(2) * spec.drive.load_inertia
+    let r_drive = spec.speed_ratio(spec.shaft_of_node(spec.drive_node).unwrap());
+    j + r_load.powi(2) * spec.drive.load_inertia + r_drive.powi(2) * spec.drive.drive_inertia
 }
 
 /// |r_L|: the load shaft's speed per unit driver speed.
@@ -56,6 +57,13 @@ fn spec_in(mode: DriveMode, load_inertia: f64) -> RotorSpec {
     let mut spec = RotorSpec::paper();
     spec.drive.mode = mode;
     spec.drive.load_inertia = load_inertia;
+    spec
+}
+
+/// The paper's case in `mode` with a motor rotor of `drive_inertia` at node 1.
+fn with_motor(mode: DriveMode, drive_inertia: f64, load_inertia: f64) -> RotorSpec {
+    let mut spec = spec_in(mode, load_inertia);
+    spec.drive.drive_inertia = drive_inertia;
     spec
 }
 
@@ -103,7 +111,7 @@ fn torque_driven(spec: &RotorSpec, options: SimulationOptions) -> (Vec<Outputs>,
 fn torque_driven_rigid_train_follows_the_hand_torque_balance() {
     // Constant mesh stiffness, no eccentric mass: nothing excites the elastic modes, and the
     // quasi-static start leaves none moving: every node follows ω0 + a t.
-    let mut spec = spec_in(DriveMode::Torque, 0.5);
+    let mut spec = with_motor(DriveMode::Torque, 0.02, 0.5);
     spec.gear_pair.as_mut().unwrap().mesh_model = 0;
     spec.unbalances.clear();
     let options = SimulationOptions {

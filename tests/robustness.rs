@@ -123,6 +123,7 @@ fn rule(name: &str) -> Rule {
         | "load.torsional_damping"
         | "drive.torsional_damping"
         | "load.inertia"
+        | "drive.inertia"
         | "damping.ratio"
         | "damping.f_i"
         | "damping.f_j" => NonNegative,

@@ -209,6 +209,7 @@ fn drive_from_parameters(p: &Params<'_>) -> Result<DriveSpec, String> {
         mode,
         stiffness: p.positive(VR_DRIVE_TORSIONAL_STIFFNESS, "drive.torsional_stiffness")?,
         damping: p.non_negative(VR_DRIVE_TORSIONAL_DAMPING, "drive.torsional_damping")?,
+        drive_inertia: p.non_negative(VR_DRIVE_INERTIA, "drive.inertia")?,
         load_inertia: p.non_negative(VR_LOAD_INERTIA, "load.inertia")?,
     })
 }

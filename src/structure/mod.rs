@@ -117,7 +117,10 @@ impl RotorModel {
             add_block(&mut mass, at, &disk.mass_matrix());
             add_block(&mut gyroscopic, at, &(disk.gyroscopic_matrix() * ratio));
         }
-        // The driven machine's inertia sits at the load node in every mode.
+        // The driving machine's inertia sits at the drive node, the driven machine's at the
+        // load node, in every mode.
+        let d = global_dof(spec.drive_node, dof::THETA_X);
+        mass[(d, d)] += spec.drive.drive_inertia;
         if let Some(l) = &spec.load_coupling {
             let d = global_dof(l.node, dof::THETA_X);
             mass[(d, d)] += spec.drive.load_inertia;

@@ -1,4 +1,4 @@
-"""The DC motor FMU alone and the motor-rotor co-simulation (fmu_scripts/cosim_motor.py).
+"""The DC motor FMU alone and the two-way motor-rotor co-simulation (fmu_scripts/cosim_motor.py).
 
 Run: bash fmu_scripts/test_python.sh (builds both FMUs), or from the repository root
      .venv/bin/python -m pytest tests/python/test_cosim.py (conftest.py builds them if missing)
@@ -54,3 +54,26 @@ def test_motor_tracks_its_setpoint_after_the_run_up(short_run):
     assert np.max(np.abs(n[ramp] - sp[ramp])) < 100.0
     assert np.all(np.isfinite(short_run["gear1_y"]))
     assert s["max_voltage_V"] <= 600.0
+
+
+def test_the_motor_feels_the_train_inertia(short_run):
+    """Two-way: on the first ramp the motor's shaft torque minus the reflected load equals
+    J_total dw/dt, J_total by hand: the motor's rotor, the train of the paper's case
+    (0.13943 kg.m2: shafts, gears, eccentric masses; tests/drive_modes.rs) and the driven
+    machine reflected, J_L (z1/z2)^2; dw/dt fitted to drive.speed."""
+    t, n = short_run["t"], short_run["speed"]
+    ramp = (t > 0.3) & (t < 1.1)
+    accel = np.polyfit(t[ramp], n[ramp] * np.pi / 30.0, 1)[0]
+    ratio = cosim_motor.Z1 / cosim_motor.Z2
+    j_total = cosim_motor.J_MOTOR + 0.139433 + cosim_motor.J_LOAD * ratio ** 2
+    net = (short_run["torque"][ramp] - short_run["load"][ramp] * ratio).mean()
+    # measured 1.3 % (the PI loop's torque ripple over the window)
+    assert abs(net / (j_total * accel) - 1.0) < 0.03, (net, j_total * accel)
+    # the load turns at z1/z2 of the drive (torsional vibration aside)
+    speeds = short_run["load_speed"][ramp] / n[ramp]
+    assert abs(speeds.mean() / ratio - 1.0) < 2e-3
+
+
+def test_an_unloaded_start_has_no_validity_warning(short_run):
+    # the train starts at rest without torque: its static state is the undeformed one
+    assert short_run["summary"]["rotor_warnings"] == [], short_run["summary"]

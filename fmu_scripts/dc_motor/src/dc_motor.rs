@@ -6,9 +6,12 @@
 //! L di/dt = u − R i − k_e ω
 //! J dω/dt = k_t i − T_load − b ω
 //! ```
-//! `J` is the motor's rotor inertia plus the gear train and load reflected to the motor
-//! shaft (the rotor FMU prescribes its nominal rotation kinematically from the speed it is
-//! given, so the train's rigid-body inertia lives here).
+//! Two ways to close the mechanical side ([`Shaft`]):
+//! - the motor's own inertia: `J` carries the load torque given to it (`J` is then the motor
+//!   rotor plus whatever train and load it stands for);
+//! - a given speed: ω(t) comes from the driven train, whose mechanical equation is solved
+//!   elsewhere with the motor's rotor inertia in it (the rotor FMU's torque-driven mode with
+//!   `drive.inertia` = J); the motor then delivers the shaft torque k_t i − b ω.
 //!
 //! PI speed controller with anti-windup by conditional integration:
 //! ```text
@@ -112,6 +115,16 @@ pub enum Drive {
     Speed(f64),
 }
 
+/// What sets the rotor speed during a step; the closure gives its value at time τ from
+/// the start of the step.
+#[derive(Clone, Copy, Debug)]
+pub enum Shaft<F: Fn(f64) -> f64> {
+    /// J dω/dt = k_t i − T_load(τ) − b ω: the load torque [N·m] on the motor's inertia.
+    Load(F),
+    /// ω(τ) [rad/s] is given; J does not enter.
+    Speed(F),
+}
+
 /// The motor with its controller.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DcMotor {
@@ -146,10 +159,12 @@ impl DcMotor {
         self.params.k_t * self.state.current
     }
 
-    fn rhs(p: &MotorParams, s: &MotorState, drive: Drive, load: f64) -> MotorState {
+    /// Time derivatives at state `s`; `load` is None when the speed is given (dω/dt then
+    /// comes from the given speed, not from here).
+    fn rhs(p: &MotorParams, s: &MotorState, drive: Drive, load: Option<f64>) -> MotorState {
         let (uc, u) = Self::control(p, s, drive);
         let di = (u - p.r * s.current - p.k_e * s.omega) / p.l;
-        let dw = (p.k_t * s.current - load - p.b * s.omega) / p.j;
+        let dw = load.map_or(0.0, |load| (p.k_t * s.current - load - p.b * s.omega) / p.j);
         let dx = match drive {
             Drive::Voltage(_) => 0.0,
             Drive::Speed(w_ref) => {
@@ -165,15 +180,35 @@ impl DcMotor {
         }
     }
 
-    /// Advances by `h` [s]. `drive(τ)` and `load(τ)` [N·m] give the command and the load
-    /// torque at time τ ∈ [0, h] from the start of the step.
+    /// Advances by `h` [s] with the motor's own inertia under the load torque `load(τ)`
+    /// [N·m]; `drive(τ)` gives the command at time τ ∈ [0, h] from the start of the step.
     pub fn step(&mut self, h: f64, drive: impl Fn(f64) -> Drive, load: impl Fn(f64) -> f64) {
+        self.step_with(h, drive, Shaft::Load(load));
+    }
+
+    /// Advances by `h` [s] (classical RK4, substeps ≤ `dt_max`); with [`Shaft::Speed`] the
+    /// state's speed is the given one at every stage and at the end.
+    pub fn step_with<F: Fn(f64) -> f64>(
+        &mut self,
+        h: f64,
+        drive: impl Fn(f64) -> Drive,
+        shaft: Shaft<F>,
+    ) {
         if h <= 0.0 {
             return;
         }
         let n = (h / self.params.dt_max).ceil().max(1.0) as usize;
         let dt = h / n as f64;
         let p = self.params;
+        // The stage state at τ: a given speed replaces the integrated one.
+        let at = |s: MotorState, tau: f64| match &shaft {
+            Shaft::Load(_) => s,
+            Shaft::Speed(w) => MotorState { omega: w(tau), ..s },
+        };
+        let load = |tau: f64| match &shaft {
+            Shaft::Load(l) => Some(l(tau)),
+            Shaft::Speed(_) => None,
+        };
         let add = |s: &MotorState, k: &MotorState, f: f64| MotorState {
             current: s.current + f * k.current,
             omega: s.omega + f * k.omega,
@@ -181,31 +216,30 @@ impl DcMotor {
         };
         for k in 0..n {
             let t = k as f64 * dt;
-            let s = self.state;
+            let s = at(self.state, t);
+            let (t2, t4) = (t + dt / 2.0, t + dt);
             let k1 = Self::rhs(&p, &s, drive(t), load(t));
-            let k2 = Self::rhs(
-                &p,
-                &add(&s, &k1, dt / 2.0),
-                drive(t + dt / 2.0),
-                load(t + dt / 2.0),
-            );
-            let k3 = Self::rhs(
-                &p,
-                &add(&s, &k2, dt / 2.0),
-                drive(t + dt / 2.0),
-                load(t + dt / 2.0),
-            );
-            let k4 = Self::rhs(&p, &add(&s, &k3, dt), drive(t + dt), load(t + dt));
-            let mut next = MotorState {
+            let s2 = at(add(&s, &k1, dt / 2.0), t2);
+            let k2 = Self::rhs(&p, &s2, drive(t2), load(t2));
+            let s3 = at(add(&s, &k2, dt / 2.0), t2);
+            let k3 = Self::rhs(&p, &s3, drive(t2), load(t2));
+            let s4 = at(add(&s, &k3, dt), t4);
+            let k4 = Self::rhs(&p, &s4, drive(t4), load(t4));
+            let next = MotorState {
                 current: s.current
                     + dt / 6.0 * (k1.current + 2.0 * (k2.current + k3.current) + k4.current),
                 omega: s.omega + dt / 6.0 * (k1.omega + 2.0 * (k2.omega + k3.omega) + k4.omega),
-                integral: s.integral
-                    + dt / 6.0 * (k1.integral + 2.0 * (k2.integral + k3.integral) + k4.integral),
+                integral: (s.integral
+                    + dt / 6.0 * (k1.integral + 2.0 * (k2.integral + k3.integral) + k4.integral))
+                    .clamp(-p.u_max, p.u_max),
             };
-            next.integral = next.integral.clamp(-p.u_max, p.u_max);
-            self.state = next;
+            self.state = at(next, t4);
         }
+    }
+
+    /// The torque delivered to a shaft whose speed is given, k_t i − b ω [N·m].
+    pub fn shaft_torque(&self) -> f64 {
+        self.params.k_t * self.state.current - self.params.b * self.state.omega
     }
 
     /// Open-loop steady state for voltage `u` and load `t_load`:
@@ -291,6 +325,30 @@ mod tests {
                 "t={t}: ω {} vs {w}",
                 m.state.omega
             );
+        }
+    }
+
+    #[test]
+    fn given_speed_leaves_the_armature_circuit_of_the_closed_form() {
+        // ω held at ω0 by the driven train, open loop u: L di/dt = u − R i − k_e ω0, so
+        // i(t) = (u − k_e ω0)/R (1 − e^{−tR/L}); J does not enter (set absurdly large and
+        // small, same answer).
+        for j in [1e-9, 1e9] {
+            let p = MotorParams {
+                j,
+                ..MotorParams::default()
+            };
+            let (u, w0) = (300.0, 500.0);
+            let mut m = DcMotor::new(p, MotorState::default()).unwrap();
+            let mut t = 0.0;
+            for _ in 0..60 {
+                m.step_with(1e-3, |_| Drive::Voltage(u), Shaft::Speed(|_| w0));
+                t += 1e-3;
+                let exact = (u - p.k_e * w0) / p.r * (1.0 - (-t * p.r / p.l).exp());
+                assert!((m.state.current - exact).abs() < 1e-9 * exact.abs(), "t={t}");
+                assert_eq!(m.state.omega, w0);
+            }
+            assert_eq!(m.shaft_torque(), p.k_t * m.state.current - p.b * w0);
         }
     }
 

@@ -2,7 +2,7 @@
 //! load, outputs and state bytes. Everything FMI (state machine, values, snapshots,
 //! rollback, C ABI) is the main package's generic layer.
 
-use crate::dc_motor::{DcMotor, Drive, MotorParams, MotorState, RPM};
+use crate::dc_motor::{DcMotor, Drive, MotorParams, MotorState, RPM, Shaft};
 use crate::variables::*;
 use helical_gear_rotor::checks::Rule;
 use helical_gear_rotor::fmi::bytes::{Reader, Writer};
@@ -15,6 +15,8 @@ pub struct DcMotorFmu {
     /// the `voltage` output is the controller's output for it, so outputs do not depend
     /// on the inputs directly.
     setpoint: f64,
+    /// `motor.speed_input`: the speed is the input `shaft_speed`.
+    speed_input: bool,
 }
 
 // The motor's 34 `fmi2*` C symbols.
@@ -43,6 +45,16 @@ impl FmuModel for DcMotorFmu {
             u_max: p.real(VR_CONTROLLER_U_MAX),
             dt_max: p.real(VR_SOLVER_DT),
         };
+        let speed_input = match p.integer(VR_MOTOR_SPEED_INPUT) {
+            0 => false,
+            1 => true,
+            other => {
+                return Err(format!(
+                    "motor.speed_input = {other}: must be 0 (own inertia) or 1 (speed input)"
+                ));
+            }
+        };
+        finite(p, VR_SHAFT_SPEED, "shaft_speed")?;
         let omega = finite(p, VR_SPEED_START, "speed_start")? * RPM;
         let setpoint = finite(p, VR_SPEED_SETPOINT, "speed_setpoint")? * RPM;
         let load = finite(p, VR_LOAD_TORQUE, "load_torque")?;
@@ -58,13 +70,20 @@ impl FmuModel for DcMotorFmu {
         Ok(Self {
             motor: DcMotor::new(params, state)?,
             setpoint,
+            speed_input,
         })
     }
 
     fn do_step(&mut self, t: f64, h: f64, inputs: &Inputs<'_>) -> Result<(), StepFailure> {
         let sp = |tau: f64| inputs.at(VR_SPEED_SETPOINT, t + tau) * RPM;
-        let load = |tau: f64| inputs.at(VR_LOAD_TORQUE, t + tau);
-        self.motor.step(h, |tau| Drive::Speed(sp(tau)), load);
+        let drive = |tau| Drive::Speed(sp(tau));
+        if self.speed_input {
+            let speed = |tau: f64| inputs.at(VR_SHAFT_SPEED, t + tau) * RPM;
+            self.motor.step_with(h, drive, Shaft::Speed(speed));
+        } else {
+            let load = |tau: f64| inputs.at(VR_LOAD_TORQUE, t + tau);
+            self.motor.step_with(h, drive, Shaft::Load(load));
+        }
         self.setpoint = sp(h);
         let s = self.motor.state;
         if !(s.current.is_finite() && s.omega.is_finite() && s.integral.is_finite()) {
@@ -78,6 +97,7 @@ impl FmuModel for DcMotorFmu {
 
     fn real(&mut self, vr: u32) -> f64 {
         match vr {
+            VR_TORQUE if self.speed_input => self.motor.shaft_torque(),
             VR_TORQUE => self.motor.torque(),
             VR_SPEED => self.motor.state.omega / RPM,
             VR_CURRENT => self.motor.state.current,

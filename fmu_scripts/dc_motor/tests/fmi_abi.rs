@@ -5,7 +5,7 @@
 //! dlopen helpers (tests/abi_support) this test shares.
 #![allow(non_snake_case, clippy::type_complexity)]
 
-use dc_motor_pi::dc_motor::{DcMotor, Drive, MotorParams, MotorState, RPM};
+use dc_motor_pi::dc_motor::{DcMotor, Drive, MotorParams, MotorState, RPM, Shaft};
 use dc_motor_pi::variables::*;
 use helical_gear_rotor::fmi::types::*;
 use std::ffi::CString;
@@ -20,11 +20,16 @@ fn api() -> &'static Api {
 }
 
 fn instantiate(guid: &str) -> C {
-    let sink = Box::leak(Box::new(Arc::new(Sink::default())));
+    instantiate_logged(guid).0
+}
+
+/// An instance and its log (both live to the end of the test process).
+fn instantiate_logged(guid: &str) -> (C, &'static Arc<Sink>) {
+    let sink: &'static Arc<Sink> = Box::leak(Box::new(Arc::new(Sink::default())));
     let cb = Box::leak(Box::new(callbacks(sink)));
     let name = CString::new("motor").unwrap();
     let guid = CString::new(guid).unwrap();
-    unsafe {
+    let c = unsafe {
         (api().fmi2Instantiate)(
             name.as_ptr(),
             fmi2CoSimulation,
@@ -34,7 +39,8 @@ fn instantiate(guid: &str) -> C {
             fmi2False,
             fmi2False,
         )
-    }
+    };
+    (c, sink)
 }
 
 fn set(c: C, vr: u32, x: f64) {
@@ -159,4 +165,59 @@ fn the_rotor_guid_is_refused() {
     let rotor = helical_gear_rotor::rotor_fmu::variables::GUID;
     assert_ne!(rotor, GUID);
     assert!(instantiate(rotor).is_null());
+}
+
+#[test]
+fn speed_input_follows_the_shaft_and_delivers_the_shaft_torque() {
+    // motor.speed_input = 1: the speed is the input (a ramp, through its derivative), the
+    // torque output is k_t i − b ω, equal to the physics module driven the same way.
+    let a = api();
+    let c = instantiate(GUID);
+    unsafe {
+        assert_eq!((a.fmi2EnterInitializationMode)(c), fmi2OK);
+        let (vr, one) = (VR_MOTOR_SPEED_INPUT, 1);
+        assert_eq!((a.fmi2SetInteger)(c, &vr, 1, &one), fmi2OK);
+    }
+    set(c, VR_SPEED_SETPOINT, 2000.0);
+    set(c, VR_SHAFT_SPEED, 0.0);
+    assert_eq!(unsafe { (a.fmi2ExitInitializationMode)(c) }, fmi2OK);
+    let rate = 5000.0; // rpm/s
+    let mut m = DcMotor::new(MotorParams::default(), MotorState::default()).unwrap();
+    for k in 0..1000 {
+        let t = k as f64 * H;
+        set(c, VR_SHAFT_SPEED, rate * t);
+        let (vr, order) = (VR_SHAFT_SPEED, 1);
+        assert_eq!(
+            unsafe { (a.fmi2SetRealInputDerivatives)(c, &vr, 1, &order, &rate) },
+            fmi2OK
+        );
+        assert_eq!(unsafe { (a.fmi2DoStep)(c, t, H, fmi2True) }, fmi2OK);
+        m.step_with(
+            H,
+            |_| Drive::Speed(2000.0 * RPM),
+            Shaft::Speed(|tau: f64| rate * (t + tau) * RPM),
+        );
+    }
+    let out = outputs(c);
+    assert!((out[1] - rate * 0.1).abs() < 1e-9 * rate, "speed {}", out[1]);
+    assert_eq!(out[0], m.shaft_torque(), "torque");
+    assert!(out[0] > 0.0, "the controller drives the shaft up to its set-point");
+    unsafe { (a.fmi2FreeInstance)(c) };
+}
+
+#[test]
+fn bad_speed_input_code_is_refused_naming_it() {
+    let a = api();
+    let (c, sink) = instantiate_logged(GUID);
+    unsafe {
+        assert_eq!((a.fmi2EnterInitializationMode)(c), fmi2OK);
+        let (vr, two) = (VR_MOTOR_SPEED_INPUT, 2);
+        assert_eq!((a.fmi2SetInteger)(c, &vr, 1, &two), fmi2OK);
+        assert_eq!((a.fmi2ExitInitializationMode)(c), fmi2Error);
+        assert!(sink.contains("motor.speed_input = 2"), "{}", sink.dump());
+        let (vr, one) = (VR_MOTOR_SPEED_INPUT, 1);
+        assert_eq!((a.fmi2SetInteger)(c, &vr, 1, &one), fmi2OK);
+        assert_eq!((a.fmi2ExitInitializationMode)(c), fmi2OK);
+        (a.fmi2FreeInstance)(c);
+    }
 }
