@@ -96,21 +96,23 @@ fn iso6336_paper_case_hand_calculation() {
     assert!(rel(s.k_mean, cga * 1e9 * 0.03) < 1e-14);
 }
 
-/// Low-load correction (ISO 6336-1, Ft KA / b < 100 N/mm): c′ scales with
-/// (Ft KA / b)/100; off → no scaling; zero load with the correction on is an error.
+/// Low-load correction (ISO 6336-1:2006, Ft KA / b < 100 N/mm): c′ scales with
+/// ((Ft KA / b)/100)^0.25; off → no scaling; zero load with the correction on is an error.
+/// Hand evaluation at 50 N·m on the paper's pair: r1 = m_n z1 / (2 cos β) =
+/// 3 mm · 17 / (2 cos 20°) = 27.1365 mm, Ft = 1842.53 N, Ft / b = 61.4178 N/mm,
+/// (0.614178)^0.25 = 0.885266 (the linear ratio, 0.614, made the mesh 31 % too soft).
 #[test]
 fn low_load_correction() {
     let g = GearGeometry::new(&GearParams::paper()).unwrap();
     let full = iso6336_stiffness(&g, &paper_opts()).unwrap();
     let low = IsoStiffnessOptions {
-        nominal_torque: 40.0,
+        nominal_torque: 50.0,
         ..Default::default()
     };
     let s = iso6336_stiffness(&g, &low).unwrap();
-    let w = 40.0 / g.pitch_radius[0] / 30.0; // N/mm
-    assert!(w < 100.0);
-    assert!(rel(s.low_load_factor, w / 100.0) < 1e-14);
-    assert!(rel(s.c_prime, full.c_prime * w / 100.0) < 1e-13);
+    assert!((s.line_load - 61.4178).abs() < 1e-4, "{}", s.line_load);
+    assert!((s.low_load_factor - 0.885266).abs() < 1e-6, "{}", s.low_load_factor);
+    assert!(rel(s.c_prime, full.c_prime * 0.885266) < 1e-6);
     let off = IsoStiffnessOptions {
         low_load_correction: false,
         ..low.clone()

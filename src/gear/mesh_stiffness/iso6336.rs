@@ -19,7 +19,8 @@ pub struct IsoStiffnessOptions {
     pub nominal_torque: f64,
     /// Application factor KA [-].
     pub application_factor: f64,
-    /// Apply the low-load correction `c′ *= (Ft KA / b)/100` when `Ft KA / b < 100 N/mm`.
+    /// Apply the low-load correction `c′ *= ((Ft KA / b)/100)^0.25` when
+    /// `Ft KA / b < 100 N/mm` (ISO 6336-1:2006 and later).
     pub low_load_correction: bool,
     /// Correction factor CM [-] (0.8 for solid disk gears).
     pub c_m: f64,
@@ -83,7 +84,8 @@ pub const ISO_Q_COEFFS: [f64; 9] = [
 /// * `c′th = 1/q′`, `c′ = c′th CM CR CB cos β`,
 ///   `CB = [1 + 0.5 (1.2 − hfP/mn)] [1 − 0.02 (20° − αn)]`, `hfP/mn = ha* + c*`.
 /// * If `low_load_correction` and `Ft KA / b < 100 N/mm` (Ft = T/r1 at the
-///   reference circle): `c′ *= (Ft KA / b) / 100`.
+///   reference circle): `c′ *= ((Ft KA / b) / 100)^0.25` (ISO 6336-1:2006 §9; the 1996
+///   edition's factor was the linear ratio).
 /// * `cγα = c′ (0.75 εα + 0.25)`, `cγβ = 0.85 cγα`, `k_mean = cγα b`.
 pub fn iso6336_stiffness(
     geometry: &GearGeometry,
@@ -131,7 +133,7 @@ pub fn iso6336_stiffness(
             return Err(MeshError::NonPositiveLineLoad { line_load });
         }
         if line_load < 100.0 {
-            low_load_factor = line_load / 100.0;
+            low_load_factor = (line_load / 100.0).powf(0.25);
         }
     }
     let c_prime = c_th * o.c_m * o.c_r * c_b * p.helix_angle.cos() * low_load_factor;
