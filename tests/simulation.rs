@@ -12,6 +12,7 @@ use helical_gear_rotor::simulation::{
     InitialCondition, Inputs, SimState, Simulation, SimulationOptions, SolverKind, StepError,
 };
 use helical_gear_rotor::solver::newmark::{NewmarkConstants, NewmarkParams};
+use helical_gear_rotor::structure::modal::undamped_modes;
 
 const RPM: f64 = PI / 30.0;
 
@@ -651,4 +652,80 @@ fn natural_frequencies_are_those_of_the_coupled_system_at_the_start_speed() {
             .iter()
             .any(|f| (f - 38.1).abs() < 0.5)
     );
+}
+
+/// `unbalance.paper_faithful` applies the paper's K_u(θx, θx) = m_u e² Θ̇² on θx as printed:
+/// a torsional spring to the rotating frame at each gear, 88 N·m/rad on gear 1 and
+/// 7.0 N·m/rad on gear 2 at 10,000 rpm. Reference: the static solution of
+/// (K + k̄_n v vᵀ + κ) q = F by a dense solve; the simulated shift of the mean twist must
+/// match it at two step sizes (before, κ acted on θx − θx_n and its effect vanished with Δt).
+#[test]
+fn paper_term_acts_on_the_twist_as_printed() {
+    use faer::linalg::solvers::Solve;
+    let spec = RotorSpec::paper();
+    let omega = 10_000.0 * RPM;
+    let run = |faithful: bool, dt_scale: f64| {
+        let base = sim(&spec, SimulationOptions::default(), 126.0, 10_000.0).dt();
+        let options = SimulationOptions {
+            paper_faithful: faithful,
+            damping_ratio: 0.3, // settles the torsional transient within the run
+            dt: base * dt_scale,
+            ..SimulationOptions::default()
+        };
+        let mut s = sim(&spec, options, 126.0, 10_000.0);
+        let mut sum = [0.0; 2];
+        let mut n = 0.0;
+        let h = 1e-3;
+        for k in 0..600 {
+            s.advance_to(h * (k + 1) as f64).unwrap();
+            if k >= 400 {
+                let o = s.outputs();
+                sum[0] += o.gear1[3];
+                sum[1] += o.gear2[3];
+                n += 1.0;
+            }
+        }
+        (sum[0] / n, sum[1] / n, s)
+    };
+    let (off1, off2, s) = run(false, 1.0);
+    // κ_u = m e² (r Ω)² at each gear node, on θx.
+    let model = s.model();
+    let mut k = &model.stiffness + model.mean_mesh_stiffness();
+    let kappa: Vec<(usize, f64)> = spec
+        .unbalances
+        .iter()
+        .map(|u| {
+            let r = spec.speed_ratio(spec.shaft_of_node(u.node).unwrap());
+            let d = (u.node - 1) * 6 + 3;
+            (d, u.mass * u.eccentricity.powi(2) * (r * omega).powi(2))
+        })
+        .collect();
+    for &(d, kk) in &kappa {
+        k[(d, d)] += kk;
+    }
+    let q0 = s.static_solution(126.0).unwrap();
+    let mut f = faer::Mat::<f64>::zeros(k.nrows(), 1);
+    f[(0 * 6 + 3, 0)] = 126.0;
+    let qk = k.partial_piv_lu().solve(&f);
+    let g = spec.gear_pair.as_ref().unwrap();
+    let (d1, d2) = ((g.gear1_node - 1) * 6 + 3, (g.gear2_node - 1) * 6 + 3);
+    let expected = (qk[(d1, 0)] - q0[d1], qk[(d2, 0)] - q0[d2]);
+    for dt_scale in [1.0, 0.25] {
+        let (on1, on2, _) = run(true, dt_scale);
+        let got = (on1 - off1, on2 - off2);
+        eprintln!(
+            "paper term, Δt × {dt_scale}: κ = {:.1}, {:.2} N·m/rad; mean twist shift gear 1 \
+             {:.5} rad (static {:.5}), gear 2 {:.6} rad (static {:.6}); θx1 {off1:.4} → {on1:.4}",
+            kappa[0].1, kappa[1].1, got.0, expected.0, got.1, expected.1
+        );
+        // measured 6e-4 (the unbalance response about the mean)
+        assert!((got.0 / expected.0 - 1.0).abs() < 3e-3, "{got:?} vs {expected:?}");
+        assert!((got.1 / expected.1 - 1.0).abs() < 3e-3, "{got:?} vs {expected:?}");
+    }
+    // What the term does to the modes (report): the lowest coupled frequencies at rest
+    // with and without κ (structural mass).
+    let k0 = &model.stiffness + model.mean_mesh_stiffness();
+    let f0 = undamped_modes(model.mass.as_ref(), k0.as_ref()).unwrap().frequencies_hz();
+    let fk = undamped_modes(model.mass.as_ref(), k.as_ref()).unwrap().frequencies_hz();
+    eprintln!("lowest modes without κ {:.3?} Hz, with κ {:.3?} Hz", &f0[..4], &fk[..4]);
 }

@@ -47,8 +47,10 @@ impl System {
             );
             let d = NODE_DOFS.map(|a| global_dof(u.node, a));
             for i in 0..4 {
-                // K_u acts on θx − twist (the linearization point).
-                f[d[i]] += t.f[i] + t.k[(i, DOF_THETA_X)] * twist;
+                // K_u acts on θx − twist (the linearization point), except the paper's
+                // κ_u on the θx diagonal, which acts on θx as printed.
+                let compensated = if i == DOF_THETA_X { 0.0 } else { t.k[(i, DOF_THETA_X)] };
+                f[d[i]] += t.f[i] + compensated * twist;
                 for j in 0..4 {
                     m[(d[i], d[j])] += t.m[(i, j)];
                     c[(d[i], d[j])] += t.c[(i, j)];

@@ -424,8 +424,10 @@ impl ReducedPath {
                 dm -= u.mass.constant_mass();
             }
             for a in 0..4 {
+                // As in the full model: κ_u on θx is not compensated for the twist.
+                let compensated = if a == 3 { 0.0 } else { t.k[(a, 3)] };
                 for (fi, ri) in f.iter_mut().zip(rows[a]) {
-                    *fi += ri * (t.f[a] + t.k[(a, 3)] * twist);
+                    *fi += ri * (t.f[a] + compensated * twist);
                 }
                 for b in 0..4 {
                     let (em, ec, ek) = (dm[(a, b)], t.c[(a, b)], t.k[(a, b)]);

@@ -126,10 +126,13 @@ fn varying_terms(
             *out = [0.0, lr.f[1], lr.f[2], 0.0];
             continue;
         }
-        // ΔC and ΔK live in the θx column only (their ThetaCross rows are zero).
+        // ΔC and ΔK live in the θx column only (their ThetaCross rows are zero). ΔK acts on
+        // θ̃x − twist, except the paper's κ_u on the θx diagonal, which acts on θ̃x as
+        // printed (`paper_faithful`; 0 otherwise).
         let (qx, vx) = (st[0] - twist, st[1]);
         for (i, o) in out.iter_mut().enumerate() {
-            *o = lr.f[i] - lr.c.col[i] * vx - lr.k.col[i] * qx;
+            let at = if i == 3 { st[0] } else { qx };
+            *o = lr.f[i] - lr.c.col[i] * vx - lr.k.col[i] * at;
         }
         // S block on (y, z, θx): βΔt²·(a0 ΔM + a1 ΔC + ΔK) = ΔM + γΔt ΔC + βΔt² ΔK.
         let e = lr.effective(1.0 / bdt2, gdt / bdt2).to_matrix();
