@@ -111,7 +111,11 @@ fn low_load_correction() {
     };
     let s = iso6336_stiffness(&g, &low).unwrap();
     assert!((s.line_load - 61.4178).abs() < 1e-4, "{}", s.line_load);
-    assert!((s.low_load_factor - 0.885266).abs() < 1e-6, "{}", s.low_load_factor);
+    assert!(
+        (s.low_load_factor - 0.885266).abs() < 1e-6,
+        "{}",
+        s.low_load_factor
+    );
     assert!(rel(s.c_prime, full.c_prime * 0.885266) < 1e-6);
     let off = IsoStiffnessOptions {
         low_load_correction: false,

@@ -705,7 +705,7 @@ fn paper_term_acts_on_the_twist_as_printed() {
     }
     let q0 = s.static_solution(126.0).unwrap();
     let mut f = faer::Mat::<f64>::zeros(k.nrows(), 1);
-    f[(0 * 6 + 3, 0)] = 126.0;
+    f[(3, 0)] = 126.0; // node 1, θx
     let qk = k.partial_piv_lu().solve(&f);
     let g = spec.gear_pair.as_ref().unwrap();
     let (d1, d2) = ((g.gear1_node - 1) * 6 + 3, (g.gear2_node - 1) * 6 + 3);
@@ -719,13 +719,27 @@ fn paper_term_acts_on_the_twist_as_printed() {
             kappa[0].1, kappa[1].1, got.0, expected.0, got.1, expected.1
         );
         // measured 6e-4 (the unbalance response about the mean)
-        assert!((got.0 / expected.0 - 1.0).abs() < 3e-3, "{got:?} vs {expected:?}");
-        assert!((got.1 / expected.1 - 1.0).abs() < 3e-3, "{got:?} vs {expected:?}");
+        assert!(
+            (got.0 / expected.0 - 1.0).abs() < 3e-3,
+            "{got:?} vs {expected:?}"
+        );
+        assert!(
+            (got.1 / expected.1 - 1.0).abs() < 3e-3,
+            "{got:?} vs {expected:?}"
+        );
     }
     // What the term does to the modes (report): the lowest coupled frequencies at rest
     // with and without κ (structural mass).
     let k0 = &model.stiffness + model.mean_mesh_stiffness();
-    let f0 = undamped_modes(model.mass.as_ref(), k0.as_ref()).unwrap().frequencies_hz();
-    let fk = undamped_modes(model.mass.as_ref(), k.as_ref()).unwrap().frequencies_hz();
-    eprintln!("lowest modes without κ {:.3?} Hz, with κ {:.3?} Hz", &f0[..4], &fk[..4]);
+    let f0 = undamped_modes(model.mass.as_ref(), k0.as_ref())
+        .unwrap()
+        .frequencies_hz();
+    let fk = undamped_modes(model.mass.as_ref(), k.as_ref())
+        .unwrap()
+        .frequencies_hz();
+    eprintln!(
+        "lowest modes without κ {:.3?} Hz, with κ {:.3?} Hz",
+        &f0[..4],
+        &fk[..4]
+    );
 }

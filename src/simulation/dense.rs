@@ -49,7 +49,11 @@ impl System {
             for i in 0..4 {
                 // K_u acts on θx − twist (the linearization point), except the paper's
                 // κ_u on the θx diagonal, which acts on θx as printed.
-                let compensated = if i == DOF_THETA_X { 0.0 } else { t.k[(i, DOF_THETA_X)] };
+                let compensated = if i == DOF_THETA_X {
+                    0.0
+                } else {
+                    t.k[(i, DOF_THETA_X)]
+                };
                 f[d[i]] += t.f[i] + compensated * twist;
                 for j in 0..4 {
                     m[(d[i], d[j])] += t.m[(i, j)];

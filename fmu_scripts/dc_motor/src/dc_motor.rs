@@ -345,7 +345,10 @@ mod tests {
                 m.step_with(1e-3, |_| Drive::Voltage(u), Shaft::Speed(|_| w0));
                 t += 1e-3;
                 let exact = (u - p.k_e * w0) / p.r * (1.0 - (-t * p.r / p.l).exp());
-                assert!((m.state.current - exact).abs() < 1e-9 * exact.abs(), "t={t}");
+                assert!(
+                    (m.state.current - exact).abs() < 1e-9 * exact.abs(),
+                    "t={t}"
+                );
                 assert_eq!(m.state.omega, w0);
             }
             assert_eq!(m.shaft_torque(), p.k_t * m.state.current - p.b * w0);

@@ -199,9 +199,16 @@ fn speed_input_follows_the_shaft_and_delivers_the_shaft_torque() {
         );
     }
     let out = outputs(c);
-    assert!((out[1] - rate * 0.1).abs() < 1e-9 * rate, "speed {}", out[1]);
+    assert!(
+        (out[1] - rate * 0.1).abs() < 1e-9 * rate,
+        "speed {}",
+        out[1]
+    );
     assert_eq!(out[0], m.shaft_torque(), "torque");
-    assert!(out[0] > 0.0, "the controller drives the shaft up to its set-point");
+    assert!(
+        out[0] > 0.0,
+        "the controller drives the shaft up to its set-point"
+    );
     unsafe { (a.fmi2FreeInstance)(c) };
 }
 
