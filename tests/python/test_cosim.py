@@ -77,3 +77,19 @@ def test_the_motor_feels_the_train_inertia(short_run):
 def test_an_unloaded_start_has_no_validity_warning(short_run):
     # the train starts at rest without torque: its static state is the undeformed one
     assert short_run["summary"]["rotor_warnings"] == [], short_run["summary"]
+
+
+def test_libcosim_runs_the_same_system(short_run, fmu_path, motor_path):
+    """The same two-way system with libcosim as the master (its connections, fixed-step
+    algorithm, override manipulator and observer: fmu_scripts/cosim_motor_libcosim.py). A
+    check of the FMUs in a second master, not of the physics: both masters exchange the same
+    values at the same points, so the records agree to round-off (measured 1.4e-13 of each
+    signal's range; libcosim counts time in nanoseconds)."""
+    from fmu_scripts import cosim_motor_libcosim
+    lc = cosim_motor_libcosim.run_cosim(short=True, rotor_path=fmu_path, motor_path=motor_path,
+                                        progress=False)
+    assert np.array_equal(lc["t"], short_run["t"][1:])
+    for key in ["speed", "load_speed", "torque", "current", "gear1_y", "gear1_z",
+                "output_torque", "stress"]:
+        ref, got = short_run[key][1:], lc[key]
+        assert np.max(np.abs(got - ref)) < 1e-9 * np.max(np.abs(ref)), key

@@ -1,0 +1,130 @@
+"""The two-way motor-rotor co-simulation of fmu_scripts/cosim_motor.py with libcosim as the
+master (libcosimpy, the Open Simulation Platform's C++ co-simulation library).
+
+Run:  .venv/bin/python -m fmu_scripts.cosim_motor_libcosim [--short] [--out out/cosim_libcosim]
+from the repository root (builds the two FMUs when missing, like cosim_motor.py).
+
+The same system and scenario: libcosim instantiates both FMUs, holds the two connections
+and steps them with its fixed-step algorithm (outputs of step k are the inputs of step
+k + 1, the Jacobi exchange of cosim_motor.py):
+  motor.torque       -> rotor.input_torque    (a libcosim connection)
+  rotor.drive.speed  -> motor.shaft_speed     (a libcosim connection)
+The two signals that are not FMU outputs come from this script between steps, through
+libcosim's override manipulator: the speed set-point of the scenario, and the driven
+machine's load law T_L(rotor.load.speed) read through a last-value observer.
+"""
+
+import argparse
+import json
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+from fmu_scripts import cosim_motor
+from fmu_scripts.cosim_motor import J_LOAD, J_MOTOR, Z1, Z2, process_load, scenario, setpoint
+from fmu_scripts.hgr.fmu import ROOT, motor_fmu, rotor_fmu
+
+NS = 1_000_000_000  # libcosim's time unit: nanoseconds per second
+
+
+def _references(execution, index):
+    """Name -> value reference of one slave's variables."""
+    return {v.name.decode(): v.reference for v in execution.slave_variables(index)}
+
+
+def run_cosim(short=False, h=1e-4, rotor_path=None, motor_path=None, progress=True):
+    """cosim_motor.run_cosim's scenario with libcosim as the master; the same record."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    sc = scenario(short)
+    step_ns = round(h * NS)
+    if abs(step_ns / NS - h) > 1e-15:
+        raise ValueError(f"h = {h} s is not a whole number of nanoseconds")
+    execution = CosimExecution.from_step_size(step_ns)
+    rotor = execution.add_local_slave(
+        CosimLocalSlave(fmu_path=str(rotor_path or rotor_fmu()), instance_name="rotor"))
+    motor = execution.add_local_slave(
+        CosimLocalSlave(fmu_path=str(motor_path or motor_fmu()), instance_name="motor"))
+    rv, mv = _references(execution, rotor), _references(execution, motor)
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    override = CosimManipulator.create_override()
+    execution.add_manipulator(override)
+
+    n0 = setpoint(sc["points"], 0.0)
+    execution.integer_initial_value(rotor, rv["drive.mode"], 1)
+    for name, value in [("drive.inertia", J_MOTOR), ("load.inertia", J_LOAD),
+                        ("input_speed", n0), ("input_torque", 0.0),
+                        ("load_torque", process_load(n0 * Z1 / Z2, 0.0, sc))]:
+        execution.real_initial_value(rotor, rv[name], value)
+    execution.integer_initial_value(motor, mv["motor.speed_input"], 1)
+    for name, value in [("motor.J", J_MOTOR), ("speed_start", n0), ("speed_setpoint", n0),
+                        ("shaft_speed", n0)]:
+        execution.real_initial_value(motor, mv[name], value)
+    execution.connect_real_variables(motor, mv["torque"], rotor, rv["input_torque"])
+    execution.connect_real_variables(rotor, rv["drive.speed"], motor, mv["shaft_speed"])
+
+    n_steps = int(round(sc["t_end"] / h))
+    keys = ["t", "setpoint", "speed", "load_speed", "torque", "current", "voltage", "load",
+            "gear1_y", "gear1_z", "output_torque", "stress"]
+    rec = {k: np.empty(n_steps) for k in keys}
+    m_out = [mv["torque"], mv["current"], mv["voltage"]]
+    r_out = [rv["drive.speed"], rv["load.speed"], rv["gear1.y"], rv["gear1.z"],
+             rv["output_torque"], rv["stress.von_mises_max"]]
+    wall = time.time()
+    load_speed = n0 * Z1 / Z2
+    # The record starts after the first step: libcosim initializes the FMUs in it.
+    for k in range(n_steps):
+        t = k * h
+        load = process_load(load_speed, t, sc)
+        override.slave_real_values(rotor, [rv["load_torque"]], [load])
+        override.slave_real_values(motor, [mv["speed_setpoint"]], [setpoint(sc["points"], t)])
+        if not execution.step():
+            raise RuntimeError(f"libcosim step failed at t = {t} s")
+        t = (k + 1) * h
+        torque, current, voltage = observer.last_real_values(motor, m_out)
+        speed, load_speed, y, z, out_t, stress = observer.last_real_values(rotor, r_out)
+        values = [t, setpoint(sc["points"], t), speed, load_speed, torque, current, voltage,
+                  process_load(load_speed, t, sc), y, z, out_t, stress]
+        for key, v in zip(keys, values):
+            rec[key][k] = v
+        if progress and k % 2000 == 0:
+            print(f"  t = {t:.2f} s  n = {speed:7.1f} rpm  T = {torque:6.1f} N.m", flush=True)
+    rec["wall_s"] = time.time() - wall
+    rec["rotor_warnings"] = None  # libcosim logs the FMUs' messages itself
+    rec["scenario"] = sc
+    rec["short"] = short
+    rec["orbit"], rec["orbit_env"] = cosim_motor.orbit_amplitude(
+        rec["t"], rec["gear1_y"], rec["gear1_z"], rec["speed"])
+    rec["summary"] = cosim_motor.summarize(rec)
+    return rec
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--short", action="store_true", help="1.6 s run-up to 2500 rpm (CI)")
+    ap.add_argument("--dt", type=float, default=1e-4, help="communication step [s]")
+    ap.add_argument("--out", default=str(ROOT / "out/cosim_libcosim"))
+    ap.add_argument("--rotor", help="rotor FMU (default as cosim_motor.py)")
+    ap.add_argument("--motor", help="motor FMU (default as cosim_motor.py)")
+    ap.add_argument("--no-plots", action="store_true")
+    a = ap.parse_args(argv)
+    rec = run_cosim(a.short, a.dt, a.rotor, a.motor)
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "summary.json").write_text(json.dumps(rec["summary"], indent=2) + "\n")
+    if not a.no_plots:
+        cosim_motor.plot(rec, out)
+    print(json.dumps(rec["summary"], indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
