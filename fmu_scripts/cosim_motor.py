@@ -228,18 +228,20 @@ def plot(rec, out):
     plt.close(fig)
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+def cli(run, default_out, description, argv=None):
+    """The command line of a co-simulation script: its options, `run(short, h, rotor,
+    motor)` (a run_cosim), summary.json and the plots into --out."""
+    ap = argparse.ArgumentParser(description=description)
     ap.add_argument("--short", action="store_true", help="1.6 s run-up to 2500 rpm (CI)")
     ap.add_argument("--dt", type=float, default=1e-4, help="communication step [s]")
-    ap.add_argument("--out", default=str(ROOT / "out/cosim"))
+    ap.add_argument("--out", default=str(ROOT / default_out))
     ap.add_argument("--rotor", help="rotor FMU (default $HGR_FMU, else "
                     "target/fmu/HelicalGearRotor.fmu, built when missing)")
     ap.add_argument("--motor", help="motor FMU (default target/fmu/DcMotorPI.fmu, built "
                     "when missing)")
     ap.add_argument("--no-plots", action="store_true")
     a = ap.parse_args(argv)
-    rec = run_cosim(a.short, a.dt, a.rotor, a.motor)
+    rec = run(a.short, a.dt, a.rotor, a.motor)
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "summary.json").write_text(json.dumps(rec["summary"], indent=2) + "\n")
@@ -248,6 +250,10 @@ def main(argv=None):
     print(json.dumps(rec["summary"], indent=2))
     print(f"wrote {out}/summary.json" + ("" if a.no_plots else " and 4 plots"))
     return 0
+
+
+def main(argv=None):
+    return cli(run_cosim, "out/cosim", __doc__.split("\n")[0], argv)
 
 
 if __name__ == "__main__":

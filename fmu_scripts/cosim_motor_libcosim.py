@@ -14,9 +14,6 @@ libcosim's override manipulator: the speed set-point of the scenario, and the dr
 machine's load law T_L(rotor.load.speed) read through a last-value observer.
 """
 
-import argparse
-import json
-import pathlib
 import sys
 import time
 
@@ -24,7 +21,7 @@ import numpy as np
 
 from fmu_scripts import cosim_motor
 from fmu_scripts.cosim_motor import J_LOAD, J_MOTOR, Z1, Z2, process_load, scenario, setpoint
-from fmu_scripts.hgr.fmu import ROOT, motor_fmu, rotor_fmu
+from fmu_scripts.hgr.fmu import motor_fmu, rotor_fmu
 
 NS = 1_000_000_000  # libcosim's time unit: nanoseconds per second
 
@@ -108,22 +105,7 @@ def run_cosim(short=False, h=1e-4, rotor_path=None, motor_path=None, progress=Tr
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--short", action="store_true", help="1.6 s run-up to 2500 rpm (CI)")
-    ap.add_argument("--dt", type=float, default=1e-4, help="communication step [s]")
-    ap.add_argument("--out", default=str(ROOT / "out/cosim_libcosim"))
-    ap.add_argument("--rotor", help="rotor FMU (default as cosim_motor.py)")
-    ap.add_argument("--motor", help="motor FMU (default as cosim_motor.py)")
-    ap.add_argument("--no-plots", action="store_true")
-    a = ap.parse_args(argv)
-    rec = run_cosim(a.short, a.dt, a.rotor, a.motor)
-    out = pathlib.Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "summary.json").write_text(json.dumps(rec["summary"], indent=2) + "\n")
-    if not a.no_plots:
-        cosim_motor.plot(rec, out)
-    print(json.dumps(rec["summary"], indent=2))
-    return 0
+    return cosim_motor.cli(run_cosim, "out/cosim_libcosim", __doc__.split("\n")[0], argv)
 
 
 if __name__ == "__main__":
