@@ -81,6 +81,27 @@ def orbit_amplitude(t, y, z, speed_rpm):
     return r, env
 
 
+# What each master records per communication point, and the FMU outputs it reads (names).
+RECORD = ["t", "setpoint", "speed", "load_speed", "torque", "current", "voltage", "load",
+          "gear1_y", "gear1_z", "output_torque", "stress"]
+MOTOR_OUTPUTS = ["torque", "current", "voltage"]
+ROTOR_OUTPUTS = ["drive.speed", "load.speed", "gear1.y", "gear1.z", "output_torque",
+                 "stress.von_mises_max"]
+
+
+def start_values(sc):
+    """The two FMUs' start values for scenario sc, by name: (rotor integers, rotor reals,
+    motor integers, motor reals)."""
+    n0 = setpoint(sc["points"], 0.0)
+    rotor_int = {"drive.mode": 1}
+    rotor_real = {"drive.inertia": J_MOTOR, "load.inertia": J_LOAD, "input_speed": n0,
+                  "input_torque": 0.0, "load_torque": process_load(n0 * Z1 / Z2, 0.0, sc)}
+    motor_int = {"motor.speed_input": 1}
+    motor_real = {"motor.J": J_MOTOR, "speed_start": n0, "speed_setpoint": n0,
+                  "shaft_speed": n0}
+    return rotor_int, rotor_real, motor_int, motor_real
+
+
 def run_cosim(short=False, h=1e-4, rotor_path=None, motor_path=None, progress=True):
     """The scenario with communication step h [s]; the FMUs default to hgr.fmu's
     rotor_fmu() and motor_fmu(). Returns the recorded signals, the summary and the plots'
@@ -101,33 +122,27 @@ def _run(rotor, rv, motor, mv, sc, h, progress):
     """The master loop of scenario sc over two instantiated FMUs (value references rv, mv
     by name); returns the recorded signals and the wall time [s]."""
     n_steps = int(round(sc["t_end"] / h))
-    keys = ["t", "setpoint", "speed", "load_speed", "torque", "current", "voltage", "load",
-            "gear1_y", "gear1_z", "output_torque", "stress"]
-    rec = {k: np.empty(n_steps + 1) for k in keys}
+    rec = {k: np.empty(n_steps + 1) for k in RECORD}
     wall = time.time()
     for s in (rotor, motor):
         s.setupExperiment(startTime=0.0, stopTime=sc["t_end"])
         s.enterInitializationMode()
-    n0 = setpoint(sc["points"], 0.0)
-    rotor.setInteger([rv["drive.mode"]], [1])
-    rotor.setReal([rv["drive.inertia"], rv["load.inertia"], rv["input_speed"],
-                   rv["input_torque"], rv["load_torque"]],
-                  [J_MOTOR, J_LOAD, n0, 0.0, process_load(n0 * Z1 / Z2, 0.0, sc)])
-    motor.setInteger([mv["motor.speed_input"]], [1])
-    motor.setReal([mv["motor.J"], mv["speed_start"], mv["speed_setpoint"], mv["shaft_speed"]],
-                  [J_MOTOR, n0, n0, n0])
+    rotor_int, rotor_real, motor_int, motor_real = start_values(sc)
+    for fmu, vr, ints, reals in [(rotor, rv, rotor_int, rotor_real),
+                                 (motor, mv, motor_int, motor_real)]:
+        fmu.setInteger([vr[n] for n in ints], list(ints.values()))
+        fmu.setReal([vr[n] for n in reals], list(reals.values()))
     for s in (rotor, motor):
         s.exitInitializationMode()
-    m_out = [mv["torque"], mv["current"], mv["voltage"]]
-    r_out = [rv["drive.speed"], rv["load.speed"], rv["gear1.y"], rv["gear1.z"],
-             rv["output_torque"], rv["stress.von_mises_max"]]
+    m_out = [mv[n] for n in MOTOR_OUTPUTS]
+    r_out = [rv[n] for n in ROTOR_OUTPUTS]
     for k in range(n_steps + 1):
         t = k * h
         torque, current, voltage = motor.getReal(m_out)
         speed, load_speed, y, z, out_t, stress = rotor.getReal(r_out)
         sp = setpoint(sc["points"], t)
         load = process_load(load_speed, t, sc)
-        for key, v in zip(keys, [t, sp, speed, load_speed, torque, current, voltage, load,
+        for key, v in zip(RECORD, [t, sp, speed, load_speed, torque, current, voltage, load,
                                  y, z, out_t, stress]):
             rec[key][k] = v
         if k == n_steps:

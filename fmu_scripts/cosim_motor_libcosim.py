@@ -20,7 +20,7 @@ import time
 import numpy as np
 
 from fmu_scripts import cosim_motor
-from fmu_scripts.cosim_motor import J_LOAD, J_MOTOR, Z1, Z2, process_load, scenario, setpoint
+from fmu_scripts.cosim_motor import Z1, Z2, process_load, scenario, setpoint
 from fmu_scripts.hgr.fmu import motor_fmu, rotor_fmu
 
 NS = 1_000_000_000  # libcosim's time unit: nanoseconds per second
@@ -55,28 +55,22 @@ def run_cosim(short=False, h=1e-4, rotor_path=None, motor_path=None, progress=Tr
     override = CosimManipulator.create_override()
     execution.add_manipulator(override)
 
-    n0 = setpoint(sc["points"], 0.0)
-    execution.integer_initial_value(rotor, rv["drive.mode"], 1)
-    for name, value in [("drive.inertia", J_MOTOR), ("load.inertia", J_LOAD),
-                        ("input_speed", n0), ("input_torque", 0.0),
-                        ("load_torque", process_load(n0 * Z1 / Z2, 0.0, sc))]:
-        execution.real_initial_value(rotor, rv[name], value)
-    execution.integer_initial_value(motor, mv["motor.speed_input"], 1)
-    for name, value in [("motor.J", J_MOTOR), ("speed_start", n0), ("speed_setpoint", n0),
-                        ("shaft_speed", n0)]:
-        execution.real_initial_value(motor, mv[name], value)
+    rotor_int, rotor_real, motor_int, motor_real = cosim_motor.start_values(sc)
+    for index, vr, ints, reals in [(rotor, rv, rotor_int, rotor_real),
+                                   (motor, mv, motor_int, motor_real)]:
+        for name, value in ints.items():
+            execution.integer_initial_value(index, vr[name], value)
+        for name, value in reals.items():
+            execution.real_initial_value(index, vr[name], value)
     execution.connect_real_variables(motor, mv["torque"], rotor, rv["input_torque"])
     execution.connect_real_variables(rotor, rv["drive.speed"], motor, mv["shaft_speed"])
 
     n_steps = int(round(sc["t_end"] / h))
-    keys = ["t", "setpoint", "speed", "load_speed", "torque", "current", "voltage", "load",
-            "gear1_y", "gear1_z", "output_torque", "stress"]
-    rec = {k: np.empty(n_steps) for k in keys}
-    m_out = [mv["torque"], mv["current"], mv["voltage"]]
-    r_out = [rv["drive.speed"], rv["load.speed"], rv["gear1.y"], rv["gear1.z"],
-             rv["output_torque"], rv["stress.von_mises_max"]]
+    rec = {k: np.empty(n_steps) for k in cosim_motor.RECORD}
+    m_out = [mv[n] for n in cosim_motor.MOTOR_OUTPUTS]
+    r_out = [rv[n] for n in cosim_motor.ROTOR_OUTPUTS]
     wall = time.time()
-    load_speed = n0 * Z1 / Z2
+    load_speed = rotor_real["input_speed"] * Z1 / Z2
     # The record starts after the first step: libcosim initializes the FMUs in it.
     for k in range(n_steps):
         t = k * h
@@ -90,7 +84,7 @@ def run_cosim(short=False, h=1e-4, rotor_path=None, motor_path=None, progress=Tr
         speed, load_speed, y, z, out_t, stress = observer.last_real_values(rotor, r_out)
         values = [t, setpoint(sc["points"], t), speed, load_speed, torque, current, voltage,
                   process_load(load_speed, t, sc), y, z, out_t, stress]
-        for key, v in zip(keys, values):
+        for key, v in zip(cosim_motor.RECORD, values):
             rec[key][k] = v
         if progress and k % 2000 == 0:
             print(f"  t = {t:.2f} s  n = {speed:7.1f} rpm  T = {torque:6.1f} N.m", flush=True)
