@@ -324,6 +324,10 @@ pub struct GearPairSpec {
     /// Torque on gear 1 for ISO 6336's low-load correction of c′ [N·m].
     #[serde(default = "paper_torque")]
     pub nominal_torque: f64,
+    /// Normal backlash j_bn along the contact normal \[m\] (0: the linear mesh, which never
+    /// separates; `gear/backlash.rs`).
+    #[serde(default)]
+    pub backlash: f64,
 }
 
 fn one() -> f64 {
@@ -363,6 +367,7 @@ impl GearPairSpec {
             Rule::Finite,
         )?;
         check(at("nominal_torque"), self.nominal_torque, Rule::Positive)?;
+        check(at("backlash"), self.backlash, Rule::NonNegative)?;
         GearGeometry::new(&self.gears)?;
         self.stiffness_model()?;
         Ok(())
@@ -397,6 +402,7 @@ impl GearPairSpec {
             mesh_model: 1,
             mesh_table: None,
             nominal_torque: paper_torque(),
+            backlash: 0.0,
         }
     }
 }

@@ -284,7 +284,10 @@ fn reduced_outputs_are_those_of_the_physical_state() {
         ));
     }
     let p = mesh.mesh_phase(st.driver_angle);
-    assert!(close(o.mesh_force, mesh.tooth_force(&st.q, &st.qd, p)));
+    assert!(close(
+        o.mesh_force,
+        mesh.tooth_force(&st.q, &st.qd, p, st.contact)
+    ));
     assert!(close(o.dte, mesh.transmission_error(&st.q)));
     for (f, b) in o.bearing_forces.iter().zip(&spec.bearings) {
         let d = 6 * (b.node - 1) + 1;

@@ -23,6 +23,7 @@ use nalgebra::{SVector, Vector3};
 
 use crate::dof::global_dof;
 use crate::error::{Field, SpecError};
+use crate::gear::backlash::{Backlash, ContactState};
 use crate::gear::geometry::{GearGeometry, Hand};
 use crate::gear::mesh_stiffness::{MeshStiffness, equivalent_mass, mesh_damping};
 use crate::spec::RotorSpec;
@@ -43,6 +44,8 @@ pub struct GearMesh {
     pub damping: f64,
     /// Driver tooth count z1 (mesh phase = z1·φ1).
     pub z1: f64,
+    /// The clearance and its force law (`gear/backlash.rs`).
+    pub backlash: Backlash,
     cos_bb: f64,
 }
 
@@ -110,6 +113,9 @@ impl GearMesh {
         let damping = mesh_damping(stiffness.mean(), g.mesh_damping_ratio, me) / cos2;
         Ok(Some(GearMesh {
             z1: g.gears.teeth[0] as f64,
+            backlash: Backlash {
+                clearance: g.backlash,
+            },
             geometry,
             stiffness,
             dofs,
@@ -144,10 +150,27 @@ impl GearMesh {
             .sum()
     }
 
-    /// Dynamic tooth force along the normal F_n = k_n δ_n + c_n δ̇_n \[N\].
-    pub fn tooth_force(&self, q: &[f64], qdot: &[f64], mesh_phase: f64) -> f64 {
-        self.normal_stiffness(mesh_phase) * self.deflection(q)
-            + self.damping * self.deflection(qdot)
+    /// Dynamic tooth force along the normal F_n \[N\] in the contact state `state`: with the
+    /// drive flanks in contact k_n δ_n + c_n δ̇_n (`gear/backlash.rs` for the others).
+    pub fn tooth_force(
+        &self,
+        q: &[f64],
+        qdot: &[f64],
+        mesh_phase: f64,
+        state: ContactState,
+    ) -> f64 {
+        self.contact_force(mesh_phase, state, self.deflection(q), self.deflection(qdot))
+    }
+
+    /// F_n \[N\] in `state` at a phase for δ_n \[m\] and δ̇_n [m/s].
+    pub fn contact_force(&self, mesh_phase: f64, state: ContactState, d: f64, dv: f64) -> f64 {
+        let k = self.normal_stiffness(mesh_phase);
+        self.backlash.force(state, k, self.damping, d, dv)
+    }
+
+    /// Whether the mesh has backlash (j > 0): only then can its flanks separate.
+    pub fn has_backlash(&self) -> bool {
+        self.backlash.clearance > 0.0
     }
 
     /// Dynamic transmission error on the transverse line of action δ_t = δ_n/cos βb \[m\].

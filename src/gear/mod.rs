@@ -1,6 +1,7 @@
 //! The helical gear pair: tooth geometry, mesh stiffness, the mesh coupling between the two
 //! gear nodes, and the eccentric masses on the gears.
 
+pub mod backlash;
 pub mod eccentric_mass;
 pub mod geometry;
 pub mod mesh;

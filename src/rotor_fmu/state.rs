@@ -1,24 +1,28 @@
 //! The rotor's dynamic state ([`SimState`]) as bytes, through the layer's one codec
 //! (`fmi/bytes.rs`): bit-identical round trip, every size and field checked.
 //!
-//! Layout, little endian: tag `"HGRS"`, version u32 = 4, DOF count n u64, reduced
+//! Layout, little endian: tag `"HGRS"`, version u32 = 5, DOF count n u64, reduced
 //! coordinates r u64; f64 time, driver_angle, last_step, torque, speed, torque_rate,
 //! speed_rate, load_torque, load_torque_rate; u64 steps; f64 gyro_speed, mesh_force_peak;
-//! then q, q̇, q̈ (n f64 each) and the reduced η, η̇, η̈ (r each, r = 0 without a modal
+//! u64 contact state (0 drive flank, 1 separated, 2 back flank); f64 flank_time,
+//! flank_span; then q, q̇, q̈ (n f64 each) and the reduced η, η̇, η̈ (r each, r = 0 without a modal
 //! reduction). Version 3 added the load torque and its rate (drive modes); the speed and
 //! its rate are states of the torque-driven mode. Version 4 added the tooth-force peak of
-//! the last communication step (`mesh.force_peak`, `gear.dynamic_factor`).
+//! the last communication step (`mesh.force_peak`, `gear.dynamic_factor`). Version 5 added
+//! the mesh's contact state and the flank-contact time of the last communication step
+//! (`mesh.backlash`, `mesh.contact`).
 
 use crate::fmi::bytes::{Reader, Writer};
+use crate::gear::backlash::ContactState;
 use crate::simulation::{Inputs, SimState};
 
 /// Format tag and version of the encoded state.
 const STATE_TAG: [u8; 4] = *b"HGRS";
-const STATE_VERSION: u32 = 4;
+const STATE_VERSION: u32 = 5;
 /// Header: tag, version, n, r.
 pub(super) const STATE_HEADER: usize = 4 + 4 + 8 + 8;
 /// The scalars after the header (the step count among them).
-const STATE_SCALARS: usize = 12;
+const STATE_SCALARS: usize = 15;
 
 /// Size in bytes of the encoded state of an `n`-DOF model with `r` reduced coordinates.
 pub fn encoded_state_len(n: usize, r: usize) -> usize {
@@ -40,6 +44,9 @@ pub fn encode_state(state: &SimState, out: &mut Vec<u8>) {
         modal,
         gyro_speed,
         mesh_force_peak,
+        contact,
+        flank_time,
+        flank_span,
     } = state;
     let n = q.len();
     let r = modal.len() / 3;
@@ -65,6 +72,9 @@ pub fn encode_state(state: &SimState, out: &mut Vec<u8>) {
     w.u64(*steps);
     w.f64(*gyro_speed);
     w.f64(*mesh_force_peak);
+    w.u64(u64::from(contact.code()));
+    w.f64(*flank_time);
+    w.f64(*flank_span);
     for v in [q, qd, qdd, modal] {
         w.f64s(v);
     }
@@ -127,6 +137,13 @@ pub fn decode_state(bytes: &[u8], n: usize, r: usize) -> Result<SimState, String
     let steps = b.u64("step count")?;
     let gyro_speed = finite(b.f64("gyro speed")?, 10)?;
     let mesh_force_peak = finite(b.f64("tooth force peak")?, 11)?;
+    let code = b.u64("contact state")?;
+    let contact = u8::try_from(code)
+        .ok()
+        .and_then(ContactState::from_code)
+        .ok_or_else(|| format!("rotor state: contact state {code} is not 0, 1 or 2"))?;
+    let flank_time = finite(b.f64("flank-contact time")?, 13)?;
+    let flank_span = finite(b.f64("flank-contact span")?, 14)?;
     let state = SimState {
         time,
         driver_angle,
@@ -146,6 +163,9 @@ pub fn decode_state(bytes: &[u8], n: usize, r: usize) -> Result<SimState, String
         modal: b.f64s(3 * r, "modal coordinates")?,
         gyro_speed,
         mesh_force_peak,
+        contact,
+        flank_time,
+        flank_span,
     };
     b.finish("rotor state")?;
     Ok(state)

@@ -9,6 +9,7 @@ use faer::Mat;
 use super::{Inputs, System};
 use crate::dof::global_dof;
 use crate::error::AnalysisError;
+use crate::gear::backlash::ContactState;
 use crate::gear::eccentric_mass::{DOF_THETA_X, NODE_DOFS};
 use crate::solver::newmark::NewmarkConstants;
 use crate::spec::DriveMode;
@@ -24,7 +25,13 @@ pub(super) struct DenseSystem {
 impl System {
     /// Dense M, C, K and F of the whole system (model order) at a driver angle and inputs,
     /// the eccentric elements linearized about the twist of the model-order `q`.
-    pub(super) fn dense_system(&self, angle: f64, inputs: &Inputs, q: &[f64]) -> DenseSystem {
+    pub(super) fn dense_system(
+        &self,
+        angle: f64,
+        inputs: &Inputs,
+        q: &[f64],
+        contact: ContactState,
+    ) -> DenseSystem {
         let n = self.model.dof_count();
         let mut m = self.model.mass.clone();
         let mut c = &self.constant.c0_dense + &self.model.gyroscopic * faer::Scale(inputs.speed);
@@ -32,8 +39,16 @@ impl System {
         let mut f = vec![0.0; n];
         self.drive.add_loads(&self.drive.model, inputs, &mut f);
         if let Some(mesh) = &self.model.mesh {
-            mesh.add_scaled_to(&mut k, mesh.normal_stiffness(mesh.mesh_phase(angle)));
-            mesh.add_scaled_to(&mut c, mesh.damping);
+            // F_n = a [k_n (v·q + o) + c_n v·q̇] acts as −v F_n (`gear/backlash.rs`).
+            let (a, o) = mesh.backlash.law(contact);
+            let kn = a * mesh.normal_stiffness(mesh.mesh_phase(angle));
+            mesh.add_scaled_to(&mut k, kn);
+            mesh.add_scaled_to(&mut c, a * mesh.damping);
+            if o != 0.0 {
+                for (&d, &v) in mesh.dofs.iter().zip(mesh.v.iter()) {
+                    f[d] -= v * kn * o;
+                }
+            }
         }
         for u in &self.unbalances {
             let (th, thd, thdd) = u.nominal(angle, inputs);

@@ -117,7 +117,7 @@ impl FullPath {
     ) -> Result<(), StepError> {
         let k = &sys.constant;
         let (mut q, mut qd, mut qdd) = (k.to_model(&st.q), k.to_model(&st.qd), k.to_model(&st.qdd));
-        let dense = sys.dense_system(step.angle, &step.next, &q);
+        let dense = sys.dense_system(step.angle, &step.next, &q, st.contact);
         let dq = newmark_dense(&dense, &step.nc, &q, &qd, &qdd)
             .map_err(|_| StepError::Singular { time: st.time })?;
         step.nc.update(&mut q, &mut qd, &mut qdd, &dq);

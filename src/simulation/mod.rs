@@ -26,6 +26,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::error::{AnalysisError, SpecError};
+use crate::gear::backlash::{Backlash, ContactState};
 use crate::gear::eccentric_mass::UnbalanceModel;
 use crate::gear::mesh::GearMesh;
 use crate::solver::banded::BlockLayout;
@@ -175,6 +176,16 @@ pub struct SimState {
     /// last `advance_to` (over none: the current one); 0 without a gear pair.
     #[serde(default)]
     pub mesh_force_peak: f64,
+    /// Which flanks are in contact (always the drive flanks without backlash).
+    #[serde(default)]
+    pub contact: ContactState,
+    /// ∫ s dt over the internal steps of the last `advance_to` \[s\], s = +1 in drive-flank
+    /// contact, 0 separated, −1 in back-flank contact, and the time they span \[s\]
+    /// (`mesh.contact` = their ratio).
+    #[serde(default)]
+    pub flank_time: f64,
+    #[serde(default)]
+    pub flank_span: f64,
 }
 
 impl SimState {
@@ -194,8 +205,14 @@ impl SimState {
             modal,
             gyro_speed,
             mesh_force_peak,
+            contact,
+            flank_time,
+            flank_span,
         } = src;
         self.mesh_force_peak = *mesh_force_peak;
+        self.contact = *contact;
+        self.flank_time = *flank_time;
+        self.flank_span = *flank_span;
         self.time = *time;
         self.driver_angle = *driver_angle;
         self.inputs = *inputs;
@@ -272,7 +289,23 @@ pub struct Simulation {
     /// Warnings not yet taken, and whether the explicit-step warning was given.
     warnings: Vec<String>,
     dt_warned: bool,
+    /// The checkpoints of a step split at flank crossings (reused, not state).
+    contact_work: ContactWork,
 }
+
+/// The checkpoints of a step with backlash: its start (restored on error) and the start
+/// of its current part.
+#[derive(Debug, Clone, Default)]
+struct ContactWork {
+    start: Checkpoint,
+    part: Checkpoint,
+}
+
+/// Flank crossings located within one internal step before the rest is taken whole.
+const MAX_CROSSINGS: usize = 8;
+
+/// A crossing within this fraction of a part's start or end is taken at that end.
+const MIN_PART: f64 = 1e-9;
 
 /// What stays fixed while the state advances.
 #[derive(Debug, Clone)]
@@ -437,6 +470,8 @@ impl Simulation {
             && state.driver_angle.is_finite()
             && state.gyro_speed.is_finite()
             && state.mesh_force_peak.is_finite()
+            && state.flank_time.is_finite()
+            && state.flank_span.is_finite()
             && state
                 .q
                 .iter()
@@ -534,7 +569,10 @@ impl Simulation {
             return Ok(());
         }
         self.check_explicit_step();
-        self.state_mut().mesh_force_peak = 0.0;
+        let st = self.state_mut();
+        st.mesh_force_peak = 0.0;
+        st.flank_time = 0.0;
+        st.flank_span = 0.0;
         let auto = self.sys.options.dt == 0.0;
         loop {
             let span = t_end - self.state.time;
@@ -572,11 +610,70 @@ impl Simulation {
         std::mem::take(&mut self.warnings)
     }
 
-    /// One Newmark step of size h \[s\]: inputs ramped by their rates, φ1 += Ωh + ½Ω̇h².
+    /// One internal step of size h \[s\]: inputs ramped by their rates, φ1 += Ωh + ½Ω̇h².
+    /// With backlash the step is split at each flank crossing, so that the contact state
+    /// is constant within each part (docs/model.md#backlash-and-contact-loss); on error the
+    /// state before the step is kept.
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(StepError::InvalidStep(format!("step size {h}")));
         }
+        let backlash = match &self.sys.model.mesh {
+            Some(m) if m.has_backlash() => m.backlash,
+            _ => return self.step_in_state(h),
+        };
+        let mut work = std::mem::take(&mut self.contact_work);
+        self.checkpoint(&mut work.start);
+        let result = self.split_at_crossings(h, &backlash, &mut work.part);
+        if result.is_err() {
+            self.rollback(&work.start)
+                .expect("a checkpoint of this simulation fits it");
+        }
+        self.contact_work = work;
+        result
+    }
+
+    /// A step of size h in parts, each in one contact state: the step is taken in the
+    /// current state; if the Hermite interpolant of its δ_n leaves the state's band at
+    /// t < h, it is taken again to t, the state switches to the band entered, and the rest
+    /// follows the same way. After [`MAX_CROSSINGS`] crossings in one step the rest is taken
+    /// in one part, and the state follows where it ends.
+    fn split_at_crossings(
+        &mut self,
+        h: f64,
+        backlash: &Backlash,
+        part: &mut Checkpoint,
+    ) -> Result<(), StepError> {
+        let mut rest = h;
+        for _ in 0..MAX_CROSSINGS {
+            let before = self.mesh_deflection();
+            self.checkpoint(part);
+            self.step_in_state(rest)?;
+            let after = self.mesh_deflection();
+            let state = self.state.contact;
+            let Some((t, next)) = backlash.first_crossing(state, before, after, rest) else {
+                return Ok(());
+            };
+            if t >= rest * (1.0 - MIN_PART) {
+                // The crossing is the step's end: keep it, and go on in the band entered.
+                self.state_mut().contact = next;
+                return Ok(());
+            }
+            self.rollback(part)?;
+            if t > rest * MIN_PART {
+                self.step_in_state(t)?;
+                rest -= t;
+            }
+            self.state_mut().contact = next;
+        }
+        self.step_in_state(rest)?;
+        let (d, _) = self.mesh_deflection();
+        self.state_mut().contact = backlash.state_of(d);
+        Ok(())
+    }
+
+    /// One Newmark step of size h \[s\] in the current contact state.
+    fn step_in_state(&mut self, h: f64) -> Result<(), StepError> {
         self.physical.take();
         let st = &self.state;
         let inp = st.inputs;
@@ -635,17 +732,35 @@ impl Simulation {
         let force = self.mesh_force().abs();
         let st = &mut self.state;
         st.mesh_force_peak = st.mesh_force_peak.max(force);
+        st.flank_time += h * st.contact.flank_sign();
+        st.flank_span += h;
         Ok(())
     }
 
-    /// The dynamic normal tooth force F_n = k_n(t) v·q + c_n v·q̇ \[N\] of the solver's
-    /// state, without forming the physical state (0 without a gear pair).
+    /// The dynamic normal tooth force F_n \[N\] of the solver's state in its contact state
+    /// (k_n(t) v·q + c_n v·q̇ in drive-flank contact, `gear/backlash.rs`), without forming
+    /// the physical state (0 without a gear pair).
     pub(crate) fn mesh_force(&self) -> f64 {
         let Some(m) = &self.sys.model.mesh else {
             return 0.0;
         };
+        let (d, dv) = self.mesh_deflection();
+        m.contact_force(
+            m.mesh_phase(self.state.driver_angle),
+            self.state.contact,
+            d,
+            dv,
+        )
+    }
+
+    /// The mesh deflection δ_n = v·q \[m\] and its rate \[m/s\] of the solver's state (0
+    /// without a gear pair).
+    fn mesh_deflection(&self) -> (f64, f64) {
+        let Some(m) = &self.sys.model.mesh else {
+            return (0.0, 0.0);
+        };
         let st = &self.state;
-        let (d, dv) = match &self.path {
+        match &self.path {
             Path::Full(_) => {
                 let iperm = &self.sys.constant.iperm;
                 let at = |v: &[f64]| -> f64 {
@@ -658,8 +773,24 @@ impl Simulation {
                 (at(&st.q), at(&st.qd))
             }
             Path::Reduced(red) => red.mesh_deflection(&st.modal),
-        };
-        m.normal_stiffness(m.mesh_phase(st.driver_angle)) * d + m.damping * dv
+        }
+    }
+
+    /// The fraction of the last [`Simulation::advance_to`] in drive-flank contact minus the
+    /// fraction in back-flank contact \[-\] (1: always in drive-flank contact, 0: always
+    /// separated, −1: always on the back flanks); over no step, the current state's sign.
+    pub fn mesh_contact(&self) -> f64 {
+        let st = &self.state;
+        if st.flank_span > 0.0 {
+            st.flank_time / st.flank_span
+        } else {
+            st.contact.flank_sign()
+        }
+    }
+
+    /// The contact state of the mesh (always the drive flanks without backlash).
+    pub fn contact_state(&self) -> ContactState {
+        self.state.contact
     }
 
     /// The inputs at the current time (without forming the physical state).

@@ -122,7 +122,7 @@ impl Simulation {
                 let p = m.mesh_phase(st.driver_angle);
                 (
                     m.stiffness.stiffness(p),
-                    m.tooth_force(q, qd, p),
+                    m.tooth_force(q, qd, p, st.contact),
                     m.transmission_error(q),
                 )
             }

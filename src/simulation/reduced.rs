@@ -21,6 +21,7 @@ use super::varying::{Varying, VaryingContext};
 use super::{Inputs, SimState, SolverKind, StepContext, StepError, System};
 use crate::dof::{self, global_dof};
 use crate::error::AnalysisError;
+use crate::gear::backlash::ContactState;
 use crate::gear::eccentric_mass::{NODE_DOFS, UnbalanceModel};
 use crate::solver::banded::BlockBand;
 use crate::solver::kernels::{SubMatVec, axpy, dot};
@@ -405,6 +406,7 @@ impl ReducedPath {
         angle: f64,
         inputs: &Inputs,
         eta: &[f64],
+        contact: ContactState,
     ) -> DenseSystem {
         let r = self.r;
         let at = |a: &[f64]| Mat::from_fn(r, r, |i, j| a[j * r + i]);
@@ -414,12 +416,18 @@ impl ReducedPath {
         let mut f = self.external_load(&sys.drive, inputs);
         if let (Some(mesh), Some(l)) = (&sys.model.mesh, self.mesh_col) {
             let b = self.load(l);
-            let kn = mesh.normal_stiffness(mesh.mesh_phase(angle));
+            // F_n = a [k_n (δ + o) + c_n δ̇], δ = bᵀη (`gear/backlash.rs`).
+            let (a, o) = mesh.backlash.law(contact);
+            let kn = a * mesh.normal_stiffness(mesh.mesh_phase(angle));
+            let cn = a * mesh.damping;
             for j in 0..r {
                 for i in 0..r {
                     k[(i, j)] += kn * b[i] * b[j];
-                    c[(i, j)] += mesh.damping * b[i] * b[j];
+                    c[(i, j)] += cn * b[i] * b[j];
                 }
+            }
+            if o != 0.0 {
+                axpy(&mut f, b, -kn * o);
             }
         }
         let model = sys.options.unbalance_model;
@@ -533,7 +541,7 @@ impl ReducedPath {
         let gyro_speed = match sys.options.solver {
             SolverKind::Fast => fast_step(self, ctx)?,
             SolverKind::DenseReference => {
-                let dense = self.system(sys, step.angle, &step.next, &modal[..r]);
+                let dense = self.system(sys, step.angle, &step.next, &modal[..r], st.contact);
                 let (eta, etad, etadd) = (&modal[..r], &modal[r..2 * r], &modal[2 * r..]);
                 let dq = newmark_dense(&dense, &step.nc, eta, etad, etadd)
                     .map_err(|_| StepError::Singular { time: st.time })?;

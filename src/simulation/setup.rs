@@ -208,6 +208,9 @@ impl Simulation {
                 modal: vec![0.0; modal_n],
                 gyro_speed: speed,
                 mesh_force_peak: 0.0,
+                contact: Default::default(),
+                flank_time: 0.0,
+                flank_span: 0.0,
             },
             physical: OnceCell::new(),
             validity: Validity {
@@ -216,6 +219,7 @@ impl Simulation {
             },
             warnings: Vec::new(),
             dt_warned: false,
+            contact_work: Default::default(),
         };
         sim.start()?;
         // Before any step the peak is the initial force.
@@ -262,6 +266,11 @@ impl Simulation {
             self.state.inputs.speed_rate = drive.rigid_load(&self.state.inputs) / drive.inertia;
         }
         self.physical.take();
+        // With backlash the contact state is the one the start's deflection lies in.
+        if let Some(m) = self.sys.model.mesh.as_ref().filter(|m| m.has_backlash()) {
+            let (d, _) = self.mesh_deflection();
+            self.state.contact = m.backlash.state_of(d);
+        }
         let acc = self.consistent_acceleration()?;
         match &self.path {
             Path::Full(_) => self.state.qdd = permute(&acc, &self.sys.constant.perm),
@@ -280,15 +289,15 @@ impl Simulation {
         match &self.path {
             Path::Full(_) => {
                 let physical = self.state();
-                let sys = self
-                    .sys
-                    .dense_system(st.driver_angle, &st.inputs, &physical.q);
+                let sys =
+                    self.sys
+                        .dense_system(st.driver_angle, &st.inputs, &physical.q, st.contact);
                 acceleration(sys, &physical.q, &physical.qd)
             }
             Path::Reduced(red) => {
                 let r = red.size();
                 let (eta, etad) = (&st.modal[..r], &st.modal[r..2 * r]);
-                let sys = red.system(&self.sys, st.driver_angle, &st.inputs, eta);
+                let sys = red.system(&self.sys, st.driver_angle, &st.inputs, eta, st.contact);
                 acceleration(sys, eta, etad)
             }
         }

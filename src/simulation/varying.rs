@@ -7,6 +7,7 @@
 
 use super::{Inputs, StepContext};
 use crate::dof::{self, global_dof};
+use crate::gear::backlash::ContactState;
 use crate::gear::eccentric_mass::{EccentricMass, UnbalanceModel};
 use crate::gear::mesh::GearMesh;
 use crate::solver::woodbury::woodbury_coefficients;
@@ -66,6 +67,8 @@ pub(super) struct VaryingContext<'a> {
     /// βΔt², γΔt.
     pub bdt2: f64,
     pub gdt: f64,
+    /// The mesh's contact state over the step.
+    pub contact: ContactState,
 }
 
 impl<'a> VaryingContext<'a> {
@@ -82,12 +85,14 @@ impl<'a> VaryingContext<'a> {
             next: &step.next,
             bdt2,
             gdt,
+            contact: ctx.state.contact,
         }
     }
 }
 
 /// The time-varying terms at t_{n+1}, shared by the full and the reduced fast paths: fills
-/// S (r × r, column-major; basis [v, (e_y, e_z, e_θx) per dynamic unbalance]) and, from
+/// S (r × r, column-major; basis [v, (e_y, e_z, e_θx) per dynamic unbalance]; the mesh
+/// column 0 when the flanks are apart) and, from
 /// `ecc_state[g]` = (θ̃x, ṽθx, θx now) of unbalance g, its load on (x, y, z, θx):
 /// F_u − ΔC ṽ − ΔK (q̃ − twist). Returns the mesh load k_n d̃ + c_n ḋ̃ for
 /// `mesh_pred` = (vᵀq̃, vᵀṽ), to be applied as −v·load.
@@ -104,9 +109,12 @@ fn varying_terms(
     let mut load = 0.0;
     let mut col0 = 0;
     if let Some(mesh) = ctx.mesh {
-        let kn = mesh.normal_stiffness(mesh.mesh_phase(ctx.angle));
-        s[0] = bdt2 * kn + gdt * mesh.damping;
-        load = kn * mesh_pred.0 + mesh.damping * mesh_pred.1;
+        // F_n = a [k_n (δ + o) + c_n δ̇] in the step's contact state (`gear/backlash.rs`).
+        let (a, o) = mesh.backlash.law(ctx.contact);
+        let kn = a * mesh.normal_stiffness(mesh.mesh_phase(ctx.angle));
+        let cn = a * mesh.damping;
+        s[0] = bdt2 * kn + gdt * cn;
+        load = kn * (mesh_pred.0 + o) + cn * mesh_pred.1;
         col0 = 1;
     }
     let dynamic = ctx.model == UnbalanceModel::Dynamic;
