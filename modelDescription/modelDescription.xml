@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearRotor" guid="{54bda502-495b-75d3-156a-f90a6574474e}" description="Helical-gear rotor-bearing system: two 6-DOF Timoshenko shafts, helical mesh with time-varying stiffness, anisotropic bearings, eccentric masses, Newmark integration" author="helical-gear-rotor project" version="0.1.0" generationTool="helical-gear-rotor (hand-written modelDescription)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearRotor" guid="{e36b2e19-caa6-ae00-11e8-51c2432cee64}" description="Helical-gear rotor-bearing system: two 6-DOF Timoshenko shafts, helical mesh with time-varying stiffness, anisotropic bearings, eccentric masses, Newmark integration" author="helical-gear-rotor project" version="0.1.0" generationTool="helical-gear-rotor (hand-written modelDescription)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HelicalGearRotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -138,10 +138,15 @@
     <!-- 105 --><ScalarVariable name="gear.contact_safety" valueReference="135" description="Pitting safety factor S_H = gear.contact_limit / gear.contact_stress, life and lubrication factors Z_NT Z_L Z_v Z_R Z_W Z_X = 1 (1.7976931348623157e308, the largest double, when gear.contact_stress = 0)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 106 --><ScalarVariable name="gear.contact_limit" valueReference="345" description="Allowable stress number for contact sigma_Hlim (> 0; default 1500 MPa: case-hardened wrought steel, quality MQ, ISO 6336-5); used with a model.config too" causality="parameter" variability="fixed"><Real unit="Pa" start="1500e6"/></ScalarVariable>
     <!-- 107 --><ScalarVariable name="gear.application_factor" valueReference="346" description="Application factor K_A of ISO 6336-1 (>= 1); used with a model.config too" causality="parameter" variability="fixed"><Real start="1"/></ScalarVariable>
-    <!-- 108 --><ScalarVariable name="gear.face_load_factor" valueReference="347" description="Face load factor for the contact stress K_H_beta of ISO 6336-1 (>= 1); used with a model.config too" causality="parameter" variability="fixed"><Real start="1"/></ScalarVariable>
-    <!-- 109 --><ScalarVariable name="gear.transverse_load_factor" valueReference="348" description="Transverse load factor for the contact stress K_H_alpha of ISO 6336-1 (>= 1); used with a model.config too" causality="parameter" variability="fixed"><Real start="1"/></ScalarVariable>
+    <!-- 108 --><ScalarVariable name="gear.face_load_factor" valueReference="347" description="Face load factor for the contact stress K_H_beta of ISO 6336-1 (>= 1; the root stress uses K_F_beta = K_H_beta^N_F); used with a model.config too" causality="parameter" variability="fixed"><Real start="1"/></ScalarVariable>
+    <!-- 109 --><ScalarVariable name="gear.transverse_load_factor" valueReference="348" description="Transverse load factor for the contact stress K_H_alpha of ISO 6336-1 (>= 1; the root stress uses K_F_alpha = K_H_alpha); used with a model.config too" causality="parameter" variability="fixed"><Real start="1"/></ScalarVariable>
     <!-- 110 --><ScalarVariable name="mesh.force_peak" valueReference="136" description="Largest magnitude of the dynamic normal tooth force mesh.force over the internal steps of the last communication step (after initialization: the initial force)" causality="output" variability="continuous" initial="calculated"><Real unit="N"/></ScalarVariable>
     <!-- 111 --><ScalarVariable name="gear.dynamic_factor" valueReference="137" description="Dynamic factor from the simulation: mesh.force_peak / the static normal tooth force at the current input_torque, |T| / (r_b1 cos beta_b) (0 when input_torque = 0)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 112 --><ScalarVariable name="gear1.root_stress" valueReference="138" description="Tooth-root bending stress sigma_F of the pinion (gear 1) after ISO 6336-3:2019 method B from the instantaneous dynamic normal tooth force mesh.force (K_v = 1: the dynamic factor is the simulation's; load at the outer point of single pair tooth contact, K_F_beta = gear.face_load_factor^N_F, K_F_alpha = gear.transverse_load_factor); 0 without a gear pair" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
+    <!-- 113 --><ScalarVariable name="gear2.root_stress" valueReference="139" description="Tooth-root bending stress sigma_F of the wheel (gear 2), as gear1.root_stress" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
+    <!-- 114 --><ScalarVariable name="gear1.bending_safety" valueReference="140" description="Tooth-root bending safety factor of the pinion S_F = gear.bending_limit Y_ST / gear1.root_stress with Y_ST = 2, life, notch-sensitivity, surface and size factors Y_NT Y_delta_relT Y_R_relT Y_X = 1 (1.7976931348623157e308, the largest double, when gear1.root_stress = 0)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 115 --><ScalarVariable name="gear2.bending_safety" valueReference="141" description="Tooth-root bending safety factor of the wheel, as gear1.bending_safety with gear2.root_stress" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 116 --><ScalarVariable name="gear.bending_limit" valueReference="349" description="Nominal stress number for bending sigma_Flim (> 0; default 500 MPa: case-hardened wrought steel, quality MQ, ISO 6336-5); used with a model.config too" causality="parameter" variability="fixed"><Real unit="Pa" start="500e6"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -182,6 +187,10 @@
       <Unknown index="105" dependencies=""/>
       <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -235,6 +244,10 @@
       <Unknown index="105"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -64,7 +64,7 @@ fn calculated() -> Vec<u32> {
 /// hash while the physics of the recorded ones stays bit-identical. Their own checks live
 /// in tests/drive_modes.rs, tests/fmi_abi.rs, tests/shaft_stress.rs and
 /// tests/tooth_strength.rs.
-const ADDED_OUTPUTS: [&str; 8] = [
+const ADDED_OUTPUTS: [&str; 12] = [
     "drive.speed",
     "load.speed",
     "drive.torque",
@@ -73,6 +73,10 @@ const ADDED_OUTPUTS: [&str; 8] = [
     "gear.contact_safety",
     "mesh.force_peak",
     "gear.dynamic_factor",
+    "gear1.root_stress",
+    "gear2.root_stress",
+    "gear1.bending_safety",
+    "gear2.bending_safety",
 ];
 
 /// The outputs the recorded hashes cover: (all but the stress outputs, the stress outputs).

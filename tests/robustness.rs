@@ -132,7 +132,7 @@ fn rule(name: &str) -> Rule {
         // 0 < endurance limit ≤ tensile strength (the other at its default, 1080 and 540 MPa).
         "material.endurance_limit" => Interval(0.0, false, 1080e6, true),
         "material.tensile_strength" => AtLeast(540e6),
-        "gear.contact_limit" => Positive,
+        "gear.contact_limit" | "gear.bending_limit" => Positive,
         "gear.application_factor" | "gear.face_load_factor" | "gear.transverse_load_factor" => {
             AtLeast(1.0)
         }

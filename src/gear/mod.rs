@@ -5,4 +5,5 @@ pub mod eccentric_mass;
 pub mod geometry;
 pub mod mesh;
 pub mod mesh_stiffness;
+pub mod root_stress;
 pub mod tooth_strength;

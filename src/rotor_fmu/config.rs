@@ -7,7 +7,7 @@
 //! `mesh.model`, `unbalance1.*`, `unbalance2.*` and `load.*` (those parameters are then
 //! neither used nor validated). Still used: `input_torque`, `input_speed`,
 //! `unbalance.model`, `unbalance.paper_faithful`, `damping.*`, `solver.*`, `newmark.*`,
-//! `ust.*`, and the tooth-strength parameters `gear.contact_limit`,
+//! `ust.*`, and the tooth-strength parameters `gear.contact_limit`, `gear.bending_limit`,
 //! `gear.application_factor`, `gear.face_load_factor`, `gear.transverse_load_factor`.
 
 use std::path::{Path, PathBuf};

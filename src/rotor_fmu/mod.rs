@@ -39,6 +39,7 @@ use variables::*;
 
 use crate::dof::global_dof;
 use crate::fmi::{BuildEnv, FmuModel, Inputs, ParameterValues, StepFailure};
+use crate::gear::root_stress::{BendingFactors, bending_safety, root_stress};
 use crate::gear::tooth_strength::{ContactFactors, LoadFactors, contact_stress};
 use crate::simulation::{Checkpoint, Inputs as SimInputs, Outputs, Simulation, StepError};
 use crate::strength::shaft::{ShaftStress, StressMaxima, StressOptions};
@@ -56,6 +57,14 @@ struct ToothContact {
     factors: ContactFactors,
     load: LoadFactors,
     /// σ_Hlim \[Pa\].
+    limit: f64,
+}
+
+/// The pair's ISO 6336-3 data for the root-stress outputs (its geometry is the mesh's).
+struct ToothRoot {
+    factors: BendingFactors,
+    load: LoadFactors,
+    /// σ_Flim \[Pa\].
     limit: f64,
 }
 
@@ -87,6 +96,8 @@ pub struct RotorFmu {
     stress: Option<(StressMaxima, f64)>,
     /// ISO 6336-2 contact stress of the pair (none without a gear pair).
     contact: Option<ToothContact>,
+    /// ISO 6336-3 root stress of the pair (none without a gear pair).
+    root: Option<ToothRoot>,
     /// The state at the start of the current communication step (the rollback of a
     /// failed one); its vectors are reused from step to step.
     checkpoint: Checkpoint,
@@ -172,7 +183,7 @@ impl FmuModel for RotorFmu {
         for (m, f) in modal.iter_mut().zip(sim.natural_frequencies()) {
             *m = *f;
         }
-        let (contact_limit, load_factors) = tooth_strength(&p)?;
+        let (contact_limit, bending_limit, load_factors) = tooth_strength(&p)?;
         let contact = sim.mesh().map(|m| {
             // Each gear's material is its shaft's.
             let gp = spec.gear_pair.as_ref().expect("a mesh has a gear pair");
@@ -186,6 +197,11 @@ impl FmuModel for RotorFmu {
                 limit: contact_limit,
             }
         });
+        let root = sim.mesh().map(|m| ToothRoot {
+            factors: BendingFactors::new(&m.geometry),
+            load: load_factors,
+            limit: bending_limit,
+        });
         let shaft_stress = ShaftStress::new(sim.model(), &stress_options)
             .map_err(|e| format!("the stress evaluation cannot be set up: {e}"))?;
         let mut checkpoint = Checkpoint::default();
@@ -198,6 +214,7 @@ impl FmuModel for RotorFmu {
             outputs: None,
             stress: None,
             contact,
+            root,
             mesh_frequency,
             contact_ratio,
             overlap_ratio,
@@ -295,6 +312,11 @@ impl FmuModel for RotorFmu {
                 Some(c) => capped(c.limit / self.contact_stress()),
                 None => SAFETY_FACTOR_CAP,
             },
+            Quantity::RootStress(gear) => self.root_stress()[gear],
+            Quantity::BendingSafety(gear) => match &self.root {
+                Some(r) => capped(bending_safety(r.limit, self.root_stress()[gear])),
+                None => SAFETY_FACTOR_CAP,
+            },
             Quantity::Gear { gear, dof } => {
                 let o = self.outputs();
                 if gear == 0 {
@@ -384,6 +406,16 @@ impl RotorFmu {
         match (&self.contact, self.sim.mesh()) {
             (Some(c), Some(m)) => contact_stress(force, &m.geometry, &c.factors, &c.load).max(),
             _ => 0.0,
+        }
+    }
+
+    /// σF of pinion and wheel for the current state's tooth force \[Pa\] (0 without a gear
+    /// pair).
+    fn root_stress(&mut self) -> [f64; 2] {
+        let force = self.outputs().mesh_force;
+        match (&self.root, self.sim.mesh()) {
+            (Some(r), Some(m)) => root_stress(force, &m.geometry, &r.factors, &r.load),
+            _ => [0.0; 2],
         }
     }
 

@@ -44,6 +44,10 @@ pub(super) enum Quantity {
     /// `gear.contact_stress` \[Pa\] and `gear.contact_safety` \[-\] (ISO 6336-2).
     ContactStress,
     ContactSafety,
+    /// `gear1.root_stress`, `gear2.root_stress` \[Pa\] and `gear1.bending_safety`,
+    /// `gear2.bending_safety` \[-\] of gear `0` or `1` (ISO 6336-3).
+    RootStress(usize),
+    BendingSafety(usize),
     /// `mesh.force_peak` \[N\] and `gear.dynamic_factor` \[-\].
     MeshForcePeak,
     DynamicFactor,
@@ -90,6 +94,10 @@ pub(super) fn quantity(vr: u32) -> Option<Quantity> {
         VR_STRESS_FATIGUE_SAFETY => Quantity::FatigueSafety,
         VR_GEAR_CONTACT_STRESS => Quantity::ContactStress,
         VR_GEAR_CONTACT_SAFETY => Quantity::ContactSafety,
+        VR_GEAR1_ROOT_STRESS => Quantity::RootStress(0),
+        VR_GEAR2_ROOT_STRESS => Quantity::RootStress(1),
+        VR_GEAR1_BENDING_SAFETY => Quantity::BendingSafety(0),
+        VR_GEAR2_BENDING_SAFETY => Quantity::BendingSafety(1),
         VR_MESH_FORCE_PEAK => Quantity::MeshForcePeak,
         VR_GEAR_DYNAMIC_FACTOR => Quantity::DynamicFactor,
         VR_MESH_FREQUENCY => Quantity::MeshFrequency,
@@ -130,6 +138,8 @@ fn name(q: Quantity) -> String {
         Quantity::FatigueSafety => "stress.fatigue_safety".into(),
         Quantity::ContactStress => "gear.contact_stress".into(),
         Quantity::ContactSafety => "gear.contact_safety".into(),
+        Quantity::RootStress(gear) => format!("gear{}.root_stress", gear + 1),
+        Quantity::BendingSafety(gear) => format!("gear{}.bending_safety", gear + 1),
         Quantity::MeshForcePeak => "mesh.force_peak".into(),
         Quantity::DynamicFactor => "gear.dynamic_factor".into(),
         Quantity::MeshFrequency => "mesh.frequency".into(),

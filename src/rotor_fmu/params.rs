@@ -291,10 +291,9 @@ pub(super) fn changed_parameters(params: &ParameterValues) -> String {
     }
 }
 
-/// The simulation options and the unified-strength parameters.
-/// The ISO 6336 parameters (used with a `model.config` too): σ_Hlim \[Pa\] and the load
-/// factors K_A, K_Hβ, K_Hα (each ≥ 1).
-pub(super) fn tooth_strength(p: &Params<'_>) -> Result<(f64, LoadFactors), String> {
+/// The ISO 6336 parameters (used with a `model.config` too): σ_Hlim \[Pa\], σ_Flim \[Pa\]
+/// and the load factors K_A, K_Hβ, K_Hα (each ≥ 1).
+pub(super) fn tooth_strength(p: &Params<'_>) -> Result<(f64, f64, LoadFactors), String> {
     let factor = |vr, name| {
         p.within(
             vr,
@@ -304,6 +303,7 @@ pub(super) fn tooth_strength(p: &Params<'_>) -> Result<(f64, LoadFactors), Strin
         )
     };
     let limit = p.positive(VR_GEAR_CONTACT_LIMIT, "gear.contact_limit")?;
+    let bending_limit = p.positive(VR_GEAR_BENDING_LIMIT, "gear.bending_limit")?;
     let load = LoadFactors {
         application: factor(VR_GEAR_APPLICATION_FACTOR, "gear.application_factor")?,
         face: factor(VR_GEAR_FACE_LOAD_FACTOR, "gear.face_load_factor")?,
@@ -312,9 +312,10 @@ pub(super) fn tooth_strength(p: &Params<'_>) -> Result<(f64, LoadFactors), Strin
             "gear.transverse_load_factor",
         )?,
     };
-    Ok((limit, load))
+    Ok((limit, bending_limit, load))
 }
 
+/// The simulation options and the unified-strength parameters.
 pub(super) fn simulation_options(p: &Params<'_>) -> Result<(SimulationOptions, UstParams), String> {
     let unbalance_code = p.0.integer(VR_UNBALANCE_MODEL);
     let unbalance_model = UnbalanceModel::from_code(i64::from(unbalance_code)).map_err(|_| {
