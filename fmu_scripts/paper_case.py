@@ -28,8 +28,9 @@ from tqdm import tqdm
 
 from fmu_scripts.hgr.fmu import ROOT, Unpacked, rotor_fmu
 from fmu_scripts.hgr.spectrum import amplitude_spectrum, line_amplitude
-from fmu_scripts.hgr.variables import (CALCULATED, CONTACT, DYNAMIC, FATIGUE, GEAR1, MESH,
-                                       MODAL, SAFETY, SPEED_RPM, STRESS, TORQUE, Z1, Z2)
+from fmu_scripts.hgr.variables import (BENDING, CALCULATED, CONTACT, DYNAMIC, FATIGUE, GEAR1, MESH,
+                                       MODAL, ROOT_STRESS, SAFETY, SPEED_RPM, STRESS, TORQUE, Z1,
+                                       Z2)
 
 F1X = SPEED_RPM / 60.0  # gear-1 rotation [Hz]
 F2X = F1X * Z1 / Z2     # gear-2 rotation [Hz]
@@ -157,7 +158,8 @@ def main(argv=None):
                  bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.2f}/{total:.2f} s "
                             "simulated [{elapsed}<{remaining}]") as bar:
         res = run(fmu, bar, horizon, base,
-                  GEAR1 + MESH + STRESS + [SAFETY, FATIGUE] + CONTACT + [DYNAMIC])
+                  GEAR1 + MESH + STRESS + [SAFETY, FATIGUE] + CONTACT + ROOT_STRESS + BENDING
+                  + [DYNAMIC])
         res_cm = run(fmu, bar, horizon, dict(base, **{"mesh.model": 0}), GEAR1 + MESH)
         res_cf = run(fmu, bar, horizon, dict(base, **{"unbalance.model": 1}), GEAR1)
         res_rp = run(fmu, bar, horizon, base, GEAR1, ripple=0.1 * TORQUE)
@@ -336,6 +338,12 @@ def main(argv=None):
                  f"{np.max(res[CONTACT[0]][steady]) / 1e6:.1f} |\n")
         fh.write(f"| {CONTACT[1]} min / min (steady) | {np.min(res[CONTACT[1]]):.3f} / "
                  f"{np.min(res[CONTACT[1]][steady]):.3f} |\n")
+        for n in ROOT_STRESS:
+            fh.write(f"| {n} peak / peak (steady) [MPa] | {np.max(res[n]) / 1e6:.1f} / "
+                     f"{np.max(res[n][steady]) / 1e6:.1f} |\n")
+        for n in BENDING:
+            fh.write(f"| {n} min / min (steady) | {np.min(res[n]):.3f} / "
+                     f"{np.min(res[n][steady]):.3f} |\n")
         fh.write(f"| mesh.force min / max (steady) [N] | {np.min(res['mesh.force'][steady]):.1f} / "
                  f"{np.max(res['mesh.force'][steady]):.1f} |\n")
         fh.write(f"| {DYNAMIC} max / max (steady) | {np.max(res[DYNAMIC]):.3f} / "

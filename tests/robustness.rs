@@ -133,8 +133,10 @@ fn rule(name: &str) -> Rule {
         "material.endurance_limit" => Interval(0.0, false, 1080e6, true),
         "material.tensile_strength" => AtLeast(540e6),
         "gear.contact_limit" | "gear.bending_limit" => Positive,
+        // ISO 6336-1 load factors, of order 1; at most 1000 so that the root stress, linear
+        // in their product, stays finite.
         "gear.application_factor" | "gear.face_load_factor" | "gear.transverse_load_factor" => {
-            AtLeast(1.0)
+            Interval(1.0, true, 1e3, true)
         }
         "gear.helix_angle" => Interval(0.0, true, 45.0, false),
         "gear.normal_pressure_angle" => Interval(0.0, false, 35.0, false),
@@ -218,7 +220,9 @@ fn check_usable(f: &Fmu, what: &str) {
             f.sink.dump()
         );
     }
-    let o = f.get(&outputs()).unwrap();
+    let o = f
+        .get(&outputs())
+        .unwrap_or_else(|s| panic!("{what}: outputs {s:?}: {}", f.sink.dump()));
     assert!(o.iter().all(|x| x.is_finite()), "{what}: outputs {o:?}");
 }
 

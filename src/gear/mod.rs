@@ -1,5 +1,6 @@
 //! The helical gear pair: tooth geometry, mesh stiffness, the mesh coupling between the two
-//! gear nodes, and the eccentric masses on the gears.
+//! gear nodes, the eccentric masses on the gears, and the tooth strength (contact and root
+//! stress).
 
 pub mod eccentric_mass;
 pub mod geometry;

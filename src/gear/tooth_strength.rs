@@ -1,5 +1,6 @@
 //! Tooth strength of the helical pair after ISO 6336, method B: the contact (pitting)
-//! stress of ISO 6336-2:2019 from the instantaneous dynamic tooth force.
+//! stress of ISO 6336-2:2019 from the instantaneous dynamic tooth force, and the load
+//! factors both it and the root stress ([`super::root_stress`]) use.
 //!
 //! # The contact stress (ISO 6336-2:2019, method B, §5)
 //! ```text
@@ -34,7 +35,8 @@ use crate::gear::geometry::GearGeometry;
 /// Elastic constants of the two gears' materials: (E \[Pa\], ν \[-\]), pinion first.
 pub type GearMaterials = [(f64, f64); 2];
 
-/// The load factors of ISO 6336-1 the user supplies \[-\] (each ≥ 1; 1 = none).
+/// The load factors of ISO 6336-1 the user supplies \[-\] (each ≥ 1; 1 = none; the FMU takes
+/// them in [1, 1000]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LoadFactors {
     /// Application factor K_A.

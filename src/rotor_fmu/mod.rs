@@ -27,7 +27,7 @@ mod state;
 pub mod variables;
 
 pub use config::MAX_CONFIG_BYTES;
-pub use params::{MAX_REDUCTION_MODES, MAX_SHAFT_ELEMENTS, MIN_SOLVER_DT};
+pub use params::{MAX_LOAD_FACTOR, MAX_REDUCTION_MODES, MAX_SHAFT_ELEMENTS, MIN_SOLVER_DT};
 pub use state::{decode_state, encode_state, encoded_state_len};
 
 use config::spec_from_config;

@@ -32,6 +32,11 @@ pub const MIN_SOLVER_DT: f64 = 1e-8;
 /// model, so larger values are refused rather than stall the master.
 pub const MAX_SHAFT_ELEMENTS: i32 = 128;
 
+/// Largest ISO 6336-1 load factor `gear.application_factor`, `gear.face_load_factor`,
+/// `gear.transverse_load_factor` (they are of order 1; with 1e300 the root stress, linear
+/// in their product, would overflow).
+pub const MAX_LOAD_FACTOR: f64 = 1e3;
+
 /// Largest `solver.reduction` (number of modes).
 pub const MAX_REDUCTION_MODES: i32 = 1000;
 
@@ -292,14 +297,15 @@ pub(super) fn changed_parameters(params: &ParameterValues) -> String {
 }
 
 /// The ISO 6336 parameters (used with a `model.config` too): σ_Hlim \[Pa\], σ_Flim \[Pa\]
-/// and the load factors K_A, K_Hβ, K_Hα (each ≥ 1).
+/// and the load factors K_A, K_Hβ, K_Hα (each in [1, 1000]: a load factor of ISO 6336-1 is
+/// of order 1, and the root stress grows with their product, which must not overflow).
 pub(super) fn tooth_strength(p: &Params<'_>) -> Result<(f64, f64, LoadFactors), String> {
     let factor = |vr, name| {
         p.within(
             vr,
             name,
-            |x| x >= 1.0,
-            "must be at least 1 (an ISO 6336-1 load factor)",
+            |x| (1.0..=MAX_LOAD_FACTOR).contains(&x),
+            "must lie in [1, 1000] (an ISO 6336-1 load factor)",
         )
     };
     let limit = p.positive(VR_GEAR_CONTACT_LIMIT, "gear.contact_limit")?;
