@@ -9,8 +9,11 @@ and writes to out/:
   compare_mesh.png       time-varying vs constant mean mesh stiffness
   compare_unbalance.png  dynamic eccentric element vs constant rotating force
   campbell.png           Campbell diagram with the 1X and mesh-frequency lines
+  fig8_tooth_stress.png  ISO 6336 contact and root stresses and their safety factors
+  fig9_contact_loss.png  light load with backlash: tooth force, its spectrum, mesh.contact
   paper_summary.md       the key numbers
-Four runs of `--horizon` s each (default 8 s; 1 s with --short). Steady values are taken
+Four runs of `--horizon` s each (default 8 s; 1 s with --short), and a light-load run with
+backlash (LIGHT) of at most 1 s. Steady values are taken
 over the last 2 s (the second half of runs shorter than 4 s): the free vibrations that the
 start sets off at the natural frequencies decay with the Rayleigh rate, ≈ 0.8 1/s below
 30 Hz, and the summary lists what is left of them in that window.
@@ -37,6 +40,9 @@ F2X = F1X * Z1 / Z2     # gear-2 rotation [Hz]
 F_MESH = Z1 * F1X
 RIPPLE_HZ = 32.0
 DT_OUT = 1e-4  # output interval [s]
+# The light-load case: 5 N·m with a 32 Hz ripple of ±0.5 N·m at 3,000 rpm, 20 µm backlash.
+LIGHT = {"input_speed": 3000.0, "input_torque": 5.0, "mesh.backlash": 20e-6}
+LIGHT_RIPPLE = 0.5
 
 
 def steady_start(horizon):
@@ -44,14 +50,14 @@ def steady_start(horizon):
     return max(horizon / 2.0, horizon - 2.0)
 
 
-def run(unpacked, bar, horizon, start_values, outputs, ripple=0.0):
+def run(unpacked, bar, horizon, start_values, outputs, ripple=0.0, torque=TORQUE):
     """One Co-Simulation run of horizon [s] with outputs every DT_OUT; ripple [N·m] adds a
-    RIPPLE_HZ sine to input_torque. Advances bar by the simulated time; returns fmpy's
-    structured result array."""
+    RIPPLE_HZ sine to input_torque (torque [N·m]). Advances bar by the simulated time;
+    returns fmpy's structured result array."""
     signal = None
     if ripple:
         t = np.arange(0.0, horizon + DT_OUT, DT_OUT / 4)
-        signal = np.array(list(zip(t, TORQUE + ripple * np.sin(2 * np.pi * RIPPLE_HZ * t))),
+        signal = np.array(list(zip(t, torque + ripple * np.sin(2 * np.pi * RIPPLE_HZ * t))),
                           dtype=[("time", np.float64), ("input_torque", np.float64)])
     done = bar.n
 
@@ -154,7 +160,7 @@ def main(argv=None):
     started = time.monotonic()
     base = {"input_speed": SPEED_RPM, "input_torque": TORQUE}
     with Unpacked(rotor_fmu(build=True)) as fmu, \
-            tqdm(total=4 * horizon, desc="paper case", dynamic_ncols=True,
+            tqdm(total=4 * horizon + min(horizon, 1.0), desc="paper case", dynamic_ncols=True,
                  bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.2f}/{total:.2f} s "
                             "simulated [{elapsed}<{remaining}]") as bar:
         res = run(fmu, bar, horizon, base,
@@ -163,6 +169,8 @@ def main(argv=None):
         res_cm = run(fmu, bar, horizon, dict(base, **{"mesh.model": 0}), GEAR1 + MESH)
         res_cf = run(fmu, bar, horizon, dict(base, **{"unbalance.model": 1}), GEAR1)
         res_rp = run(fmu, bar, horizon, base, GEAR1, ripple=0.1 * TORQUE)
+        res_ll = run(fmu, bar, min(horizon, 1.0), LIGHT, MESH + ["mesh.contact"],
+                     ripple=LIGHT_RIPPLE, torque=LIGHT["input_torque"])
         calc = calculated_parameters(fmu)
     t = res["time"]
     steady = t >= t_steady
@@ -281,6 +289,49 @@ def main(argv=None):
     fig.savefig(os.path.join(args.out, "compare_unbalance.png"), dpi=110)
     plt.close(fig)
 
+    # Fig. 8: tooth stresses and safety factors (ISO 6336-2/-3, method B).
+    fig, axes = plt.subplots(2, 1, figsize=(10, 8), sharex=True)
+    for name in [CONTACT[0]] + ROOT_STRESS:
+        axes[0].plot(t, res[name] / 1e6, lw=0.5, label=name)
+    axes[0].set_ylabel("stress [MPa]")
+    axes[0].legend(loc="lower right", fontsize=8)
+    for name in [CONTACT[1]] + BENDING:
+        axes[1].plot(t, res[name], lw=0.5, label=name)
+    axes[1].axhline(1.0, color="k", ls="--", lw=0.7)
+    axes[1].set_ylim(0, 5)
+    axes[1].set_ylabel("safety factor [-]")
+    axes[1].set_xlabel("time [s]")
+    axes[1].legend(loc="upper right", fontsize=8)
+    fig.suptitle("Tooth contact and root stresses from the dynamic tooth force, 10,000 rpm, 126 N·m")
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "fig8_tooth_stress.png"), dpi=110)
+    plt.close(fig)
+
+    # Fig. 9: contact loss at a light load with backlash.
+    t_ll = res_ll["time"]
+    steady_ll = t_ll >= t_ll[-1] / 2.0
+    last_ll = t_ll >= t_ll[-1] - 0.05
+    f_ll, a_ll = amplitude_spectrum(res_ll["mesh.force"][steady_ll], DT_OUT)
+    fig, axes = plt.subplots(3, 1, figsize=(10, 10))
+    axes[0].plot(t_ll[last_ll], res_ll["mesh.force"][last_ll], lw=0.6)
+    axes[0].set_ylabel("mesh.force [N]")
+    axes[0].set_xlabel("time [s] (last 50 ms)")
+    axes[1].semilogy(f_ll, a_ll + 1e-9, lw=0.6)
+    for x in (LIGHT["input_speed"] / 60.0, Z1 * LIGHT["input_speed"] / 60.0):
+        axes[1].axvline(x, color="r", lw=0.5, ls=":")
+    axes[1].set_xlim(0, 3000)
+    axes[1].set_xlabel("frequency [Hz] (second half; dotted: 1X, mesh)")
+    axes[1].set_ylabel("tooth force [N]")
+    axes[2].plot(t_ll, res_ll["mesh.contact"], lw=0.5)
+    axes[2].set_ylim(-1.05, 1.05)
+    axes[2].set_xlabel("time [s]")
+    axes[2].set_ylabel("mesh.contact [-]")
+    fig.suptitle("Light load with backlash: 5 N·m ± 0.5 N·m at 32 Hz, 3,000 rpm, "
+                 "mesh.backlash 20 µm")
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "fig9_contact_loss.png"), dpi=110)
+    plt.close(fig)
+
     crit = campbell(args.out)
 
     def amp(result, sel, name, f):
@@ -348,6 +399,14 @@ def main(argv=None):
                  f"{np.max(res['mesh.force'][steady]):.1f} |\n")
         fh.write(f"| {DYNAMIC} max / max (steady) | {np.max(res[DYNAMIC]):.3f} / "
                  f"{np.max(res[DYNAMIC][steady]):.3f} |\n")
+        ll = res_ll["mesh.contact"][steady_ll]
+        fh.write(f"| light load with backlash (fig. 9): mesh.contact min / mean, second half | "
+                 f"{np.min(ll):.3f} / {np.mean(ll):.3f} |\n")
+        fh.write(f"| light load: communication steps with the teeth apart some time | "
+                 f"{np.mean(ll < 1.0) * 100:.1f} % |\n")
+        fh.write(f"| light load: mesh.force min / max, second half [N] | "
+                 f"{np.min(res_ll['mesh.force'][steady_ll]):.1f} / "
+                 f"{np.max(res_ll['mesh.force'][steady_ll]):.1f} |\n")
         for k, v in lines.items():
             fh.write(f"| {k} | {v:.4g} |\n")
         fh.write(f"\nGear-1 lines over the steady window {t_steady:g}–{horizon:g} s, "

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearRotor" guid="{e5484264-019f-144e-0637-059dc055bdc7}" description="Helical-gear rotor-bearing system: two 6-DOF Timoshenko shafts, helical mesh with time-varying stiffness, anisotropic bearings, eccentric masses, Newmark integration" author="helical-gear-rotor project" version="0.1.0" generationTool="helical-gear-rotor (hand-written modelDescription)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearRotor" guid="{04ae3602-3cce-613a-56aa-e31b93007eb0}" description="Helical-gear rotor-bearing system: two 6-DOF Timoshenko shafts, helical mesh with time-varying stiffness, anisotropic bearings, eccentric masses, Newmark integration" author="helical-gear-rotor project" version="0.1.0" generationTool="helical-gear-rotor (hand-written modelDescription)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HelicalGearRotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -120,7 +120,7 @@
     <!-- 87 --><ScalarVariable name="mesh.model" valueReference="404" description="Mesh stiffness model: 0 constant mean, 1 time-varying, 2 table (only with a model.config file holding gear_pair.mesh_table)" causality="parameter" variability="fixed"><Integer start="1"/></ScalarVariable>
     <!-- 88 --><ScalarVariable name="unbalance.model" valueReference="405" description="Unbalance model: 0 none, 1 constant rotating force, 2 dynamic eccentric element" causality="parameter" variability="fixed"><Integer start="2"/></ScalarVariable>
     <!-- 89 --><ScalarVariable name="unbalance.paper_faithful" valueReference="406" description="1 keeps the paper's spurious torsional unbalance term, 0 omits it" causality="parameter" variability="fixed"><Integer start="0"/></ScalarVariable>
-    <!-- 90 --><ScalarVariable name="model.config" valueReference="501" description="Optional JSON rotor specification (RotorSpec) replacing the geometry; a relative path resolves against the FMU's resources directory (e.g. paper_case.json), an absolute path is used as is. It overrides shaft.*, material.*, bearing.*, gear1.*, gear2.*, gear.*, mesh.model, unbalance1.*, unbalance2.*, load.* and drive.* (its drive object); empty = the parameters" causality="parameter" variability="fixed"><String start=""/></ScalarVariable>
+    <!-- 90 --><ScalarVariable name="model.config" valueReference="501" description="Optional JSON rotor specification (RotorSpec) replacing the geometry; a relative path resolves against the FMU's resources directory (e.g. paper_case.json), an absolute path is used as is. It overrides shaft.*, material.*, bearing.*, gear1.*, gear2.*, gear.*, mesh.model, mesh.backlash, unbalance1.*, unbalance2.*, load.* and drive.* (its drive object); empty = the parameters" causality="parameter" variability="fixed"><String start=""/></ScalarVariable>
     <!-- 91 --><ScalarVariable name="solver.reduction" valueReference="407" description="Modal reduction: 0 = the full finite-element model; m in [1, 1000] = the lowest m modes of the constant structure (with the mean mesh) plus static attachment vectors at the gear, drive and load-coupling DOFs, the time-varying mesh and eccentric terms applied exactly in the reduced coordinates (per-step cost independent of shaft.elements; m = 40 is within 1e-3 of the full model on the paper's case)" causality="parameter" variability="fixed"><Integer start="0"/></ScalarVariable>
     <!-- 92 --><ScalarVariable name="load_torque" valueReference="3" description="Resisting torque of the driven machine at the last node of shaft 2, positive against its rotation (drive.mode 1 and 2; ignored in mode 0, where the load coupling holds the speed)" causality="input" variability="continuous"><Real unit="N.m" start="0"/></ScalarVariable>
     <!-- 93 --><ScalarVariable name="drive.speed" valueReference="130" description="Speed of node 1 (the drive), nominal plus vibratory, in the sense of the driver's rotation" causality="output" variability="continuous" initial="calculated"><Real unit="rpm"/></ScalarVariable>
@@ -147,6 +147,8 @@
     <!-- 114 --><ScalarVariable name="gear1.bending_safety" valueReference="140" description="Tooth-root bending safety factor of the pinion S_F = gear.bending_limit Y_ST / gear1.root_stress with Y_ST = 2, life, notch-sensitivity, surface and size factors Y_NT Y_delta_relT Y_R_relT Y_X = 1 (1.7976931348623157e308, the largest double, when gear1.root_stress = 0)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 115 --><ScalarVariable name="gear2.bending_safety" valueReference="141" description="Tooth-root bending safety factor of the wheel, as gear1.bending_safety with gear2.root_stress" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 116 --><ScalarVariable name="gear.bending_limit" valueReference="349" description="Nominal stress number for bending sigma_Flim (> 0; default 500 MPa: case-hardened wrought steel, quality MQ, ISO 6336-5); used with a model.config too" causality="parameter" variability="fixed"><Real unit="Pa" start="500e6"/></ScalarVariable>
+    <!-- 117 --><ScalarVariable name="mesh.backlash" valueReference="350" description="Normal backlash j_bn of the gear pair along the contact normal (>= 0; default 0: the linear mesh, which never separates): the tooth force is k(t) delta + c delta_dot on the drive flanks (delta > 0), 0 with no mesh damping while apart (-j &lt;= delta &lt;= 0), k(t) (delta + j) + c delta_dot on the back flanks; overridden by a model.config (its gear_pair.backlash)" causality="parameter" variability="fixed"><Real unit="m" start="0"/></ScalarVariable>
+    <!-- 118 --><ScalarVariable name="mesh.contact" valueReference="142" description="Signed fraction of the last communication step in tooth contact: time on the drive flanks minus time on the back flanks, over the step (1 = always on the drive flanks, always without backlash; 0 = apart; -1 = always on the back flanks; after initialization: the start state's sign)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -191,6 +193,7 @@
       <Unknown index="113" dependencies=""/>
       <Unknown index="114" dependencies=""/>
       <Unknown index="115" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -248,6 +251,7 @@
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
+      <Unknown index="118"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -94,6 +94,7 @@ fn interface_names_are_declared() {
         "gear2.bending_safety",
         "mesh.force_peak",
         "gear.dynamic_factor",
+        "mesh.contact",
         "output_torque",
     ] {
         outputs.push(n.into());
@@ -130,6 +131,7 @@ fn interface_names_are_declared() {
         ("material.tensile_strength", 1080e6),
         ("gear.contact_limit", 1500e6),
         ("gear.bending_limit", 500e6),
+        ("mesh.backlash", 0.0),
         ("gear.application_factor", 1.0),
         ("gear.face_load_factor", 1.0),
         ("gear.transverse_load_factor", 1.0),

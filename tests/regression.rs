@@ -64,7 +64,7 @@ fn calculated() -> Vec<u32> {
 /// hash while the physics of the recorded ones stays bit-identical. Their own checks live
 /// in tests/drive_modes.rs, tests/fmi_abi.rs, tests/shaft_stress.rs and
 /// tests/tooth_strength.rs.
-const ADDED_OUTPUTS: [&str; 12] = [
+const ADDED_OUTPUTS: [&str; 13] = [
     "drive.speed",
     "load.speed",
     "drive.torque",
@@ -77,6 +77,7 @@ const ADDED_OUTPUTS: [&str; 12] = [
     "gear2.root_stress",
     "gear1.bending_safety",
     "gear2.bending_safety",
+    "mesh.contact",
 ];
 
 /// The outputs the recorded hashes cover: (all but the stress outputs, the stress outputs).

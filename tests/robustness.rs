@@ -116,6 +116,7 @@ fn rule(name: &str) -> Rule {
         | "gear2.Id"
         | "gear2.Ip"
         | "gear.mesh_damping_ratio"
+        | "mesh.backlash"
         | "unbalance1.mass"
         | "unbalance1.eccentricity"
         | "unbalance2.mass"

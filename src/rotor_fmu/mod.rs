@@ -312,6 +312,7 @@ impl FmuModel for RotorFmu {
                 Some(c) => capped(c.limit / self.contact_stress()),
                 None => SAFETY_FACTOR_CAP,
             },
+            Quantity::MeshContact => self.sim.mesh_contact(),
             Quantity::RootStress(gear) => self.root_stress()[gear],
             Quantity::BendingSafety(gear) => match &self.root {
                 Some(r) => capped(bending_safety(r.limit, self.root_stress()[gear])),

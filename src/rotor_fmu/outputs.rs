@@ -46,6 +46,8 @@ pub(super) enum Quantity {
     ContactSafety,
     /// `gear1.root_stress`, `gear2.root_stress` \[Pa\] and `gear1.bending_safety`,
     /// `gear2.bending_safety` \[-\] of gear `0` or `1` (ISO 6336-3).
+    /// `mesh.contact` \[-\].
+    MeshContact,
     RootStress(usize),
     BendingSafety(usize),
     /// `mesh.force_peak` \[N\] and `gear.dynamic_factor` \[-\].
@@ -94,6 +96,7 @@ pub(super) fn quantity(vr: u32) -> Option<Quantity> {
         VR_STRESS_FATIGUE_SAFETY => Quantity::FatigueSafety,
         VR_GEAR_CONTACT_STRESS => Quantity::ContactStress,
         VR_GEAR_CONTACT_SAFETY => Quantity::ContactSafety,
+        VR_MESH_CONTACT => Quantity::MeshContact,
         VR_GEAR1_ROOT_STRESS => Quantity::RootStress(0),
         VR_GEAR2_ROOT_STRESS => Quantity::RootStress(1),
         VR_GEAR1_BENDING_SAFETY => Quantity::BendingSafety(0),
@@ -138,6 +141,7 @@ fn name(q: Quantity) -> String {
         Quantity::FatigueSafety => "stress.fatigue_safety".into(),
         Quantity::ContactStress => "gear.contact_stress".into(),
         Quantity::ContactSafety => "gear.contact_safety".into(),
+        Quantity::MeshContact => "mesh.contact".into(),
         Quantity::RootStress(gear) => format!("gear{}.root_stress", gear + 1),
         Quantity::BendingSafety(gear) => format!("gear{}.bending_safety", gear + 1),
         Quantity::MeshForcePeak => "mesh.force_peak".into(),

@@ -203,6 +203,7 @@ fn stage_from_parameters(p: &Params<'_>, nominal_torque: f64) -> Result<StagePar
             mesh_model,
             mesh_table: None,
             nominal_torque,
+            backlash: p.non_negative(VR_MESH_BACKLASH, "mesh.backlash")?,
             ..paper.gear_pair
         },
         unbalance1: unbalance(VR_UNBALANCE1_MASS, VR_UNBALANCE1_ECCENTRICITY, "unbalance1")?,
