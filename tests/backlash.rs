@@ -576,3 +576,77 @@ fn light_load_paper_case_parts_the_teeth_on_every_solver_path() {
         }
     }
 }
+
+// ---- Through the FMU -------------------------------------------------------------------
+
+mod support;
+use support::*;
+
+/// The light-load case through the C ABI: `mesh.backlash` 20 µm, 5 N·m, 3,000 rpm.
+fn light_fmu() -> Fmu {
+    let f = new_fmu();
+    for (vr, x) in [
+        (VR_MESH_BACKLASH, 20e-6),
+        (VR_INPUT_TORQUE, 5.0),
+        (VR_INPUT_SPEED, 3000.0),
+    ] {
+        assert_eq!(f.set(vr, x), fmi2OK);
+    }
+    f.init();
+    f
+}
+
+/// `mesh.contact` and `mesh.force` through the FMU equal the library's for the same rotor
+/// (the paper's, built by the FMU's parameters, with its low-load stiffness at 5 N·m),
+/// bit for bit; a state saved while the teeth are apart or on the back flanks, serialized
+/// and restored into a fresh instance, continues bit for bit (the contact state is part
+/// of the state: restored as the drive flanks, the next steps would differ).
+#[test]
+fn fmu_contact_equals_the_library_and_survives_a_state_round_trip() {
+    let f = light_fmu();
+    let mut spec = RotorSpec::paper();
+    let pair = spec.gear_pair.as_mut().unwrap();
+    pair.backlash = 20e-6;
+    pair.nominal_torque = 5.0;
+    let mut sim =
+        Simulation::new(&spec, SimulationOptions::default(), 5.0, 3000.0 * PI / 30.0).unwrap();
+    let h = 2.5e-4;
+    let (mut k, mut apart) = (0, 0);
+    while k < 200 || sim.contact_state() == ContactState::Drive {
+        let t = k as f64 * h;
+        assert_eq!(f.step(t, h), fmi2OK, "{}", f.sink.dump());
+        sim.advance_to(t + h).unwrap();
+        let v = f.get(&[VR_MESH_CONTACT, VR_MESH_FORCE]).unwrap();
+        assert_eq!(v[0], sim.mesh_contact(), "t = {t}");
+        assert_eq!(v[1], sim.outputs().mesh_force, "t = {t}");
+        apart += usize::from(v[0] < 1.0);
+        k += 1;
+    }
+    assert!(apart > 20, "{apart} of {k} steps with contact loss");
+    let saved = f.get_state();
+    let bytes = f.serialize(saved);
+    f.free_state(saved);
+    let t0 = k as f64 * h;
+    let continued = run_light(&f, t0, h);
+    let g = light_fmu();
+    let restored = g.deserialize(&bytes).unwrap();
+    assert_eq!(
+        unsafe { (api().fmi2SetFMUstate)(g.c, restored) },
+        fmi2OK,
+        "{}",
+        g.sink.dump()
+    );
+    g.free_state(restored);
+    assert_eq!(run_light(&g, t0, h), continued);
+}
+
+/// 100 steps of h at 5 N·m: every output's bits after each.
+fn run_light(f: &Fmu, t0: f64, h: f64) -> Vec<Vec<u64>> {
+    let outs = outputs();
+    (0..100)
+        .map(|i| {
+            assert_eq!(f.step(t0 + i as f64 * h, h), fmi2OK, "{}", f.sink.dump());
+            f.get(&outs).unwrap().iter().map(|x| x.to_bits()).collect()
+        })
+        .collect()
+}
