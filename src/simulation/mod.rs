@@ -293,8 +293,8 @@ pub struct Simulation {
     contact_work: ContactWork,
 }
 
-/// The checkpoints of a step with backlash: its start (restored on error) and the start
-/// of its current part.
+/// The checkpoints of a step with backlash: its start (restored when a later part fails)
+/// and the start of its current part.
 #[derive(Debug, Clone, Default)]
 struct ContactWork {
     start: Checkpoint,
@@ -623,12 +623,7 @@ impl Simulation {
             _ => return self.step_in_state(h),
         };
         let mut work = std::mem::take(&mut self.contact_work);
-        self.checkpoint(&mut work.start);
-        let result = self.split_at_crossings(h, &backlash, &mut work.part);
-        if result.is_err() {
-            self.rollback(&work.start)
-                .expect("a checkpoint of this simulation fits it");
-        }
+        let result = self.split_at_crossings(h, &backlash, &mut work);
         self.contact_work = work;
         result
     }
@@ -642,13 +637,18 @@ impl Simulation {
         &mut self,
         h: f64,
         backlash: &Backlash,
-        part: &mut Checkpoint,
+        work: &mut ContactWork,
     ) -> Result<(), StepError> {
+        let ContactWork { start, part } = work;
+        // A failed first part leaves the state as it was; after a split the start, copied
+        // then from the first part's checkpoint, is restored.
+        let mut split = false;
         let mut rest = h;
         for _ in 0..MAX_CROSSINGS {
             let before = self.mesh_deflection();
             self.checkpoint(part);
-            self.step_in_state(rest)?;
+            self.step_in_state(rest)
+                .map_err(|e| self.restore_start(split, start, e))?;
             let after = self.mesh_deflection();
             let state = self.state.contact;
             let Some((t, next)) = backlash.first_crossing(state, before, after, rest) else {
@@ -659,17 +659,34 @@ impl Simulation {
                 self.state_mut().contact = next;
                 return Ok(());
             }
+            if !split {
+                start.state.copy_from(&part.state);
+                start.dof = part.dof;
+                split = true;
+            }
             self.rollback(part)?;
             if t > rest * MIN_PART {
-                self.step_in_state(t)?;
+                self.step_in_state(t)
+                    .map_err(|e| self.restore_start(split, start, e))?;
                 rest -= t;
             }
             self.state_mut().contact = next;
         }
-        self.step_in_state(rest)?;
+        self.step_in_state(rest)
+            .map_err(|e| self.restore_start(split, start, e))?;
         let (d, _) = self.mesh_deflection();
         self.state_mut().contact = backlash.state_of(d);
         Ok(())
+    }
+
+    /// After a failed part: the state before the step again (`start`, once `split`), and
+    /// the error.
+    fn restore_start(&mut self, split: bool, start: &Checkpoint, e: StepError) -> StepError {
+        if split {
+            self.rollback(start)
+                .expect("a checkpoint of this simulation fits it");
+        }
+        e
     }
 
     /// One Newmark step of size h \[s\] in the current contact state.
