@@ -15,7 +15,7 @@
 //!
 //! In each state the law is affine, F = a [k (δ + o) + c δ̇] with a ∈ {0, 1} and the
 //! offset o ∈ {0, j}: within a step the state is one of the three, and a step that
-//! crosses a flank is split at the crossing ([`first_crossing`]).
+//! crosses a flank is split at the crossing ([`Backlash::first_crossing`]).
 
 use serde::{Deserialize, Serialize};
 
