@@ -729,6 +729,11 @@ fn calculated_parameters_equal_the_library() {
     assert_eq!(fm[0], sim.natural_frequencies()[0]);
     assert_eq!(&fm[..], &sim.natural_frequencies()[..10]);
     assert!(fm.windows(2).all(|w| w[0] <= w[1]) && fm[0] > 0.0, "{fm:?}");
+    // The damping ratios of the same modes, damped, at the start speed.
+    let zeta: Vec<u32> = (VR_MODAL_ZETA1..=VR_MODAL_ZETA10).collect();
+    let fz = f.get(&zeta).unwrap();
+    assert_eq!(&fz[..], &sim.damping_ratios(10_000.0 * RPM)[..10]);
+    assert!(fz.iter().all(|&z| z > 0.0 && z < 0.1), "{fz:?}");
 }
 
 #[test]

@@ -52,10 +52,13 @@ fn recorded_machine() -> bool {
     }
 }
 
+/// The calculated parameters the hashes cover: all but the damping ratios `modal.zeta*`,
+/// added after the hashes were recorded (their checks live in tests/damped_modes.rs).
 fn calculated() -> Vec<u32> {
     VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::CalculatedParameter)
+        .filter(|v| !v.name.starts_with("modal.zeta"))
         .map(|v| v.vr)
         .collect()
 }

@@ -107,6 +107,10 @@ pub struct RotorFmu {
     overlap_ratio: f64,
     stiffness_mean: f64,
     modal: [f64; MODAL_COUNT],
+    /// `modal.zeta*` at the start speed [rad/s], formed on the first read (a damped
+    /// complex eigen-analysis: only the masters that read them pay for it).
+    start_speed: f64,
+    damping: Option<[f64; MODAL_COUNT]>,
 }
 
 // The rotor's 34 `fmi2*` C symbols of this package's cdylib.
@@ -220,15 +224,19 @@ impl FmuModel for RotorFmu {
             overlap_ratio,
             stiffness_mean,
             modal,
+            start_speed: speed_rpm * RPM,
+            damping: None,
         };
         // Finite but absurd parameters (E = 1e300 Pa) can overflow a result: refuse them
         // here, naming the value and the parameters, rather than hand out inf or NaN.
+        // The damping ratios are ratios (finite by construction) and formed on first read.
         for v in VARIABLES.iter().filter(|v| {
             v.ty == VarType::Real
                 && matches!(
                     v.causality,
                     Causality::Output | Causality::CalculatedParameter
                 )
+                && !matches!(quantity(v.vr), Some(Quantity::DampingRatio(_)))
         }) {
             let x = fmu.real(v.vr);
             if !x.is_finite() {
@@ -286,6 +294,7 @@ impl FmuModel for RotorFmu {
             Quantity::OverlapRatio => self.overlap_ratio,
             Quantity::StiffnessMean => self.stiffness_mean,
             Quantity::NaturalFrequency(k) => self.modal[k],
+            Quantity::DampingRatio(k) => self.damping_ratios()[k],
             Quantity::Stress(c) => {
                 let s = self.stress().0;
                 match c {
@@ -402,6 +411,19 @@ impl RotorFmu {
     }
 
     /// σH of the current state's tooth force \[Pa\] (0 without a gear pair).
+    /// `modal.zeta1` … `modal.zeta10`: the damped modes' ratios at the start speed (0 past
+    /// the modes there are, or where the damped analysis refuses the model).
+    fn damping_ratios(&mut self) -> [f64; MODAL_COUNT] {
+        let (sim, speed) = (&self.sim, self.start_speed);
+        *self.damping.get_or_insert_with(|| {
+            let mut zeta = [0.0; MODAL_COUNT];
+            for (z, r) in zeta.iter_mut().zip(sim.damping_ratios(speed)) {
+                *z = r;
+            }
+            zeta
+        })
+    }
+
     fn contact_stress(&mut self) -> f64 {
         let force = self.outputs().mesh_force;
         match (&self.contact, self.sim.mesh()) {

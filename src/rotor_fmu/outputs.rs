@@ -60,6 +60,8 @@ pub(super) enum Quantity {
     StiffnessMean,
     /// Natural frequency `k` (0-based) of `modal.f1` … `modal.f10`.
     NaturalFrequency(usize),
+    /// Damping ratio `k` (0-based) of `modal.zeta1` … `modal.zeta10`.
+    DampingRatio(usize),
 }
 
 /// Number of `modal.f*` calculated parameters.
@@ -108,6 +110,7 @@ pub(super) fn quantity(vr: u32) -> Option<Quantity> {
         VR_MESH_OVERLAP_RATIO => Quantity::OverlapRatio,
         VR_MESH_STIFFNESS_MEAN => Quantity::StiffnessMean,
         VR_MODAL_F1..=VR_MODAL_F10 => Quantity::NaturalFrequency(offset(VR_MODAL_F1)),
+        VR_MODAL_ZETA1..=VR_MODAL_ZETA10 => Quantity::DampingRatio(offset(VR_MODAL_ZETA1)),
         _ => return None,
     })
 }
@@ -151,6 +154,7 @@ fn name(q: Quantity) -> String {
         Quantity::OverlapRatio => "mesh.overlap_ratio".into(),
         Quantity::StiffnessMean => "mesh.stiffness_mean".into(),
         Quantity::NaturalFrequency(k) => format!("modal.f{}", k + 1),
+        Quantity::DampingRatio(k) => format!("modal.zeta{}", k + 1),
     }
 }
 

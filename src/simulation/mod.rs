@@ -38,6 +38,7 @@ use crate::structure::rayleigh::Rayleigh;
 
 mod cache;
 mod constant;
+mod damped_modes;
 mod dense;
 mod drive;
 mod driver;

@@ -235,6 +235,12 @@ impl ReducedPath {
         &self.basis
     }
 
+    /// TᵀC0T and TᵀGT (r × r column-major) and the mesh's Tᵀv (if any), for the damped
+    /// modes.
+    pub(super) fn damping_terms(&self) -> (&[f64], &[f64], Option<&[f64]>) {
+        (&self.c0, &self.g, self.mesh_col.map(|l| self.load(l)))
+    }
+
     pub(super) fn factorizations(&self) -> u64 {
         self.cache.built()
     }

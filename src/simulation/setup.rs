@@ -30,7 +30,7 @@ use crate::structure::rayleigh::Rayleigh;
 /// of the dense gyroscopic analysis; larger ones those of a Ritz basis of
 /// [`RITZ_FREQUENCY_MODES`] modes plus the attachment vectors (the lowest ten agree with
 /// the dense analysis to its own round-off, ≈ 1e-8 at the lowest mode).
-const DENSE_MODAL_DOF: usize = 780;
+pub(super) const DENSE_MODAL_DOF: usize = 780;
 const RITZ_FREQUENCY_MODES: usize = 60;
 
 impl Simulation {

@@ -9,6 +9,7 @@
 //!   M q̈ + (C + Ω·G) q̇ + K q = F,
 //! with Ω the driver speed [rad/s]; G already carries each shaft's signed speed ratio.
 
+pub mod api684;
 pub mod bearing;
 pub mod cross_section;
 pub mod disk;

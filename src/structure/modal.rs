@@ -239,7 +239,9 @@ pub fn mode_kind(amplitude2: &[f64], mdiag: &[f64]) -> ModeKind {
     }
 }
 
-fn classify(
+/// The mode of eigenvalue `s` with the model-order shape `shape`: its frequency, damping
+/// ratio, kind and whirl (`mdiag` the mass diagonal, `spin_sign` as for [`complex_modes`]).
+pub fn classify(
     s: c64,
     shape: Vec<c64>,
     mdiag: &[f64],
@@ -274,6 +276,19 @@ fn classify(
         whirl,
         node: top + 1,
         shape,
+    }
+}
+
+/// Logarithmic decrement δ = 2πζ/√(1 − ζ²) of a mode with damping ratio ζ < 1 [-]: the
+/// logarithm of the ratio of two successive peaks of its free decay.
+pub fn log_decrement(zeta: f64) -> f64 {
+    2.0 * std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt()
+}
+
+impl SpeedMode {
+    /// Logarithmic decrement of the mode [-] ([`log_decrement`]).
+    pub fn log_decrement(&self) -> f64 {
+        log_decrement(self.damping_ratio)
     }
 }
 
