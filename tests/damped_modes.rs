@@ -255,8 +255,9 @@ fn log_decrement_is_the_free_decay_of_the_mode() {
     println!("ζ {zeta:.5}, δ {delta:.6}, measured {measured:?}");
     assert!(measured.len() >= 5);
     for m in &measured {
-        // Peaks sampled 400 times a period: a peak is off by at most (π/400)²/2 = 3e-5.
-        assert!((m / delta - 1.0).abs() < 2e-3, "{m} vs {delta}");
+        // Peaks sampled 400 times a period (each off by at most (π/400)²/2 = 3e-5 of
+        // itself) and Newmark's own error at ωΔt = 2π/400: 4.5e-5 seen.
+        assert!((m / delta - 1.0).abs() < 1e-4, "{m} vs {delta}");
     }
 }
 
