@@ -138,8 +138,32 @@ def test_calculated_parameters(unpacked):
     assert 1e8 < k_mean < 1e10
     modal = s.getReal([v[f"modal.f{i}"] for i in range(1, 11)])
     assert modal[0] > 0 and all(a <= b for a, b in zip(modal, modal[1:]))
+    # The damped modes' ratios: the first (torsional, 6.4 Hz) sits at the lower end of the
+    # automatic Rayleigh band, 2 % (docs/model.md#damped-modes); all are light.
+    zeta = s.getReal([v[f"modal.zeta{i}"] for i in range(1, 11)])
+    assert abs(zeta[0] - 0.02) < 1e-3 and all(0.0 < z < 0.05 for z in zeta), zeta
     s.terminate()
     s.freeInstance()
+
+
+def test_backlash_parts_the_teeth_at_a_light_load(fmu_path):
+    # 5 N.m at 3,000 rpm with 20 um of backlash: the eccentric masses make the teeth rattle
+    # once a revolution (docs/model.md#backlash-and-contact-loss).
+    result = simulate_fmu(
+        fmu_path,
+        fmi_type="CoSimulation",
+        stop_time=0.1,
+        output_interval=2.5e-4,
+        start_values={"input_torque": 5.0, "input_speed": 3000.0, "mesh.backlash": 20e-6},
+        output=["mesh.contact", "mesh.force"],
+    )
+    contact, force = result["mesh.contact"], result["mesh.force"]
+    assert np.all((contact >= -1.0) & (contact <= 1.0))
+    assert np.min(contact) < 0.0, "back-flank contact"
+    assert np.any((contact > 0.0) & (contact < 1.0)), "steps partly apart"
+    # A step spent apart ends apart: no tooth force.
+    apart = contact == 0.0
+    assert np.any(apart) and np.all(force[apart] == 0.0)
 
 
 def run(s, unpacked, t0, steps):
