@@ -140,8 +140,7 @@ impl Simulation {
             let f = mesh_freq(speed.abs().max(1000.0 * std::f64::consts::TAU / 60.0));
             if f > 0.0 { 1.0 / (20.0 * f) } else { 1e-4 }
         };
-        let c0_dense =
-            rayleigh.matrix(model.mass.as_ref(), model.stiffness.as_ref()) + &model.damping;
+        let c0_dense = model.constant_damping(&rayleigh);
         let c0 = band(&c0_dense);
         let rank =
             usize::from(model.mesh.is_some()) + if dynamic { 3 * unbalances.len() } else { 0 };
@@ -432,18 +431,11 @@ fn rayleigh_band(
     rest: &[f64],
     mesh_hz: f64,
 ) -> Result<Rayleigh, AnalysisError> {
-    let f_i = if options.damping_f_i > 0.0 {
-        options.damping_f_i
-    } else {
-        rest.first().copied().unwrap_or(1.0)
-    };
-    let f_j = if options.damping_f_j > 0.0 {
-        options.damping_f_j
-    } else if mesh_hz > 0.0 {
-        mesh_hz
-    } else {
-        20.0 * f_i
-    };
-    let two_pi = std::f64::consts::TAU;
-    Rayleigh::from_band(options.damping_ratio, two_pi * f_i, two_pi * f_j)
+    Rayleigh::automatic(
+        options.damping_ratio,
+        options.damping_f_i,
+        options.damping_f_j,
+        rest.first().copied(),
+        mesh_hz,
+    )
 }

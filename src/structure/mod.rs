@@ -12,6 +12,7 @@
 pub mod bearing;
 pub mod cross_section;
 pub mod disk;
+pub mod harmonic;
 pub mod load_coupling;
 pub mod modal;
 pub mod rayleigh;
@@ -27,6 +28,7 @@ use crate::spec::{DriveMode, LoadCouplingSpec, RotorSpec};
 use bearing::{axial_stop_matrices, bearing_matrices};
 use disk::Disk;
 use load_coupling::load_coupling_matrices;
+use rayleigh::Rayleigh;
 use timoshenko::TimoshenkoElement;
 
 /// A shaft element placed in the global model.
@@ -165,6 +167,14 @@ impl RotorModel {
             Some(m) => m.global_matrix(n, m.mean_normal_stiffness()),
             None => Mat::zeros(n, n),
         }
+    }
+
+    /// The constant damping C0 the simulation integrates with (docs/model.md#rayleigh-damping):
+    /// Rayleigh α1 M + α2 K of the structural M and K (no mesh, no unbalance masses) plus the
+    /// discrete dampers of bearings, stops and couplings [N·s/m, N·m·s/rad]. The mesh damping
+    /// c_n v vᵀ is kept apart, as the mesh stiffness is.
+    pub fn constant_damping(&self, rayleigh: &Rayleigh) -> Mat<f64> {
+        rayleigh.matrix(self.mass.as_ref(), self.stiffness.as_ref()) + &self.damping
     }
 
     /// Number of DOF.

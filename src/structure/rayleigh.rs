@@ -38,6 +38,33 @@ impl Rayleigh {
         })
     }
 
+    /// The simulation's band (docs/model.md#rayleigh-damping): `f_i`, `f_j` \[Hz\] as given,
+    /// each 0 = automatic: f_i the first elastic natural frequency at rest `first_rest_hz`
+    /// (1 Hz if there is none), f_j the mesh frequency `mesh_hz` at the start speed, or
+    /// 20 f_i at standstill or without a gear pair.
+    pub fn automatic(
+        ratio: f64,
+        f_i: f64,
+        f_j: f64,
+        first_rest_hz: Option<f64>,
+        mesh_hz: f64,
+    ) -> Result<Self, AnalysisError> {
+        let f_i = if f_i > 0.0 {
+            f_i
+        } else {
+            first_rest_hz.unwrap_or(1.0)
+        };
+        let f_j = if f_j > 0.0 {
+            f_j
+        } else if mesh_hz > 0.0 {
+            mesh_hz
+        } else {
+            20.0 * f_i
+        };
+        let two_pi = std::f64::consts::TAU;
+        Self::from_band(ratio, two_pi * f_i, two_pi * f_j)
+    }
+
     /// Modal damping ratio this damping gives a mode of circular frequency ω [rad/s].
     pub fn ratio_at(&self, omega: f64) -> f64 {
         self.alpha_mass / (2.0 * omega) + self.alpha_stiffness * omega / 2.0
