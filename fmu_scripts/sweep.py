@@ -14,6 +14,10 @@ a zip, so any cluster that has the dependencies of fmu_scripts/requirements.txt 
 Results: one Parquet row per case (status "ok" or "failed", with the exception and the
 FMU's log for failed ones) in OUT/results.parquet; rerunning skips the cases already there
 with status "ok" (by case key, a hash of the case's start values and simulation settings).
+The summaries cover t >= settle of a run that starts from the static state: with the
+studies' horizons (0.05-0.3 s) that is the start transient, not the steady state (the
+paper case's slowest modes decay with about 1.25 s; 6 of those would be 7.5 s per case).
+The steady-state response over speed is the harmonic solution, bin harmonic_response.
 Plots: OUT/critical_speed_map.png (peak orbit and peak stress vs speed) for studies that
 vary input_speed, OUT/histograms.png for random (Monte Carlo) designs.
 """
@@ -359,6 +363,7 @@ def run_study(study, fmu_path=None, out=None, client=None, serial=False,
         rows[k]["case_id"] = ids[k]
     print(f"{study['name']}: {len(cases)} cases, {len(cases) - len(todo)} already done, "
           f"{len(todo)} to run", flush=True)
+    print(window_note(study), flush=True)
     fmu_bytes = pathlib.Path(fmu_path or rotor_fmu()).read_bytes()
     executed = [c["case_key"] for c in todo]
     bar = _bar(len(todo), progress)
@@ -468,6 +473,14 @@ def _run_dask(todo, settings, fmu_bytes, done, client, scheduler, workers):
 # Plots
 # ---------------------------------------------------------------------------------------
 
+def window_note(study) -> str:
+    """What the summaries' window is: part of the start, not the steady state."""
+    return (f"summaries over t = {study['settle']}-{study['horizon']} s after a start from the "
+            "static state: the start transient, NOT the steady state (the paper case's slowest "
+            "modes decay with a time constant of about 1.25 s; steady-state unbalance response: "
+            "cargo run --release --bin harmonic_response, docs/model.md#harmonic-response)")
+
+
 def plot(df, study, out):
     import matplotlib
 
@@ -496,8 +509,9 @@ def plot(df, study, out):
         a2.set_xlabel("input speed [rpm]")
         a2.legend(fontsize=8)
         a2.grid(True, alpha=0.3)
-        a1.set_title(f"{study['name']}: critical-speed map ({len(s)} cases, "
-                     f"steady part {study['settle']}-{study['horizon']} s)")
+        a1.set_title(f"{study['name']}: peaks vs speed ({len(s)} cases), window "
+                     f"{study['settle']}-{study['horizon']} s of the start transient, not steady",
+                     fontsize=9)
         fig.tight_layout()
         files.append(out / "critical_speed_map.png")
         fig.savefig(files[-1], dpi=110)
