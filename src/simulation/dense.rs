@@ -83,11 +83,9 @@ impl System {
     /// Static displacement (model order) under a drive torque with the mean mesh
     /// stiffness, no unbalance: (K + k̄_n v vᵀ) q = F.
     pub(super) fn static_solution(&self, torque: f64) -> Result<Vec<f64>, AnalysisError> {
-        let n = self.model.dof_count();
-        let k = &self.model.stiffness + self.model.mean_mesh_stiffness();
-        let mut f = Mat::<f64>::zeros(n, 1);
-        f[(self.constant.drive_dof, 0)] = torque;
-        solve_dense(k, f)
+        let mut f = vec![0.0; self.model.dof_count()];
+        f[self.constant.drive_dof] = torque;
+        self.model.static_displacement(&f)
     }
 
     /// The start (model order) under the initial inputs, mean mesh, no unbalance: static
@@ -97,11 +95,9 @@ impl System {
     /// acceleration a = uᵀF / J0, K q = F − a M0 u, with no rigid part (uᵀM0 q = 0).
     pub(super) fn start_solution(&self, inputs: &Inputs) -> Result<Vec<f64>, AnalysisError> {
         if self.drive.mode != DriveMode::Torque {
-            let n = self.model.dof_count();
-            let k = &self.model.stiffness + self.model.mean_mesh_stiffness();
-            let mut f = vec![0.0; n];
+            let mut f = vec![0.0; self.model.dof_count()];
             self.drive.add_loads(&self.drive.model, inputs, &mut f);
-            return solve_dense(k, col(&f));
+            return self.model.static_displacement(&f);
         }
         let k = &self.model.stiffness + self.model.mean_mesh_stiffness();
         let n = k.nrows();

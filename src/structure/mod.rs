@@ -10,18 +10,20 @@
 //! with Ω the driver speed [rad/s]; G already carries each shaft's signed speed ratio.
 
 pub mod bearing;
+pub mod critical_map;
 pub mod cross_section;
 pub mod disk;
 pub mod load_coupling;
 pub mod modal;
 pub mod rayleigh;
+pub mod statics;
 pub mod timoshenko;
 
 use faer::Mat;
 use nalgebra::SMatrix;
 
 use crate::dof::{self, NODE_DOF, global_dof};
-use crate::error::SpecError;
+use crate::error::{AnalysisError, SpecError};
 use crate::gear::mesh::GearMesh;
 use crate::spec::{DriveMode, LoadCouplingSpec, RotorSpec};
 use bearing::{axial_stop_matrices, bearing_matrices};
@@ -164,6 +166,25 @@ impl RotorModel {
         match &self.mesh {
             Some(m) => m.global_matrix(n, m.mean_normal_stiffness()),
             None => Mat::zeros(n, n),
+        }
+    }
+
+    /// Static displacement (model order) [m, rad] under the load `f` [N, N·m]:
+    /// (K + k̄_n v vᵀ) q = f, the mean mesh, dense LU with partial pivoting (faer). The one
+    /// static solve of the library: the simulation's start (`simulation/dense.rs`) and
+    /// [`statics`] both call it. A singular system (a free rigid-body motion) is an error.
+    pub fn static_displacement(&self, f: &[f64]) -> Result<Vec<f64>, AnalysisError> {
+        use faer::linalg::solvers::Solve;
+        let k = &self.stiffness + self.mean_mesh_stiffness();
+        let b = Mat::from_fn(f.len(), 1, |i, _| f[i]);
+        let x = k.partial_piv_lu().solve(&b);
+        let out: Vec<f64> = (0..x.nrows()).map(|i| x[(i, 0)]).collect();
+        if out.iter().all(|v| v.is_finite()) {
+            Ok(out)
+        } else {
+            Err(AnalysisError::EigenSolver(
+                "singular system in a dense solve".into(),
+            ))
         }
     }
 

@@ -239,7 +239,9 @@ pub fn mode_kind(amplitude2: &[f64], mdiag: &[f64]) -> ModeKind {
     }
 }
 
-fn classify(
+/// The kind, whirl and most-moving node of a mode with eigenvalue `s` and shape `shape`
+/// (also used by `critical_map.rs` for the synchronous modes).
+pub(super) fn classify(
     s: c64,
     shape: Vec<c64>,
     mdiag: &[f64],
