@@ -46,7 +46,13 @@ pub fn synchronous_critical_speeds(
     // Scale by D = diag(K)^−½ (μ is invariant) so that the Cholesky factor sees unit
     // diagonals whatever the units of translations and rotations.
     let d: Vec<f64> = (0..n)
-        .map(|i| if k[(i, i)] > 0.0 { 1.0 / k[(i, i)].sqrt() } else { 1.0 })
+        .map(|i| {
+            if k[(i, i)] > 0.0 {
+                1.0 / k[(i, i)].sqrt()
+            } else {
+                1.0
+            }
+        })
         .collect();
     let scaled = |a: &Mat<f64>| DMatrix::from_fn(n, n, |i, j| d[i] * a[(i, j)] * d[j]);
     let ks = scaled(&k);
