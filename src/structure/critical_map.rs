@@ -24,7 +24,7 @@ use crate::spec::RotorSpec;
 /// One synchronous critical speed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SyncCritical {
-    /// Driver speed = natural frequency [rpm].
+    /// Driver speed = natural frequency \[rpm\].
     pub speed_rpm: f64,
     pub kind: ModeKind,
     pub whirl: Option<Whirl>,
@@ -119,7 +119,7 @@ pub fn log_range(lo: f64, hi: f64, count: usize) -> Vec<f64> {
         .collect()
 }
 
-/// `spec` with every bearing isotropic at `k_b` [N/m]: k_yy = k_zz = k_b, no cross terms,
+/// `spec` with every bearing isotropic at `k_b` \[N/m\]: k_yy = k_zz = k_b, no cross terms,
 /// no damping (axial and torsional bearing terms kept).
 pub fn with_isotropic_bearings(spec: &RotorSpec, k_b: f64) -> RotorSpec {
     let mut s = spec.clone();
@@ -142,7 +142,7 @@ pub enum MapError {
 /// One stiffness of the map and its lowest lateral critical speeds.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MapPoint {
-    /// Bearing stiffness k_b [N/m].
+    /// Bearing stiffness k_b \[N/m\].
     pub bearing_stiffness: f64,
     /// The lowest `count` lateral synchronous critical speeds, ascending.
     pub speeds: Vec<SyncCritical>,

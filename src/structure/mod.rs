@@ -169,7 +169,7 @@ impl RotorModel {
         }
     }
 
-    /// Static displacement (model order) [m, rad] under the load `f` [N, N·m]:
+    /// Static displacement (model order) \[m, rad\] under the load `f` \[N, N·m\]:
     /// (K + k̄_n v vᵀ) q = f, the mean mesh, dense LU with partial pivoting (faer). The one
     /// static solve of the library: the simulation's start (`simulation/dense.rs`) and
     /// [`statics`] both call it. A singular system (a free rigid-body motion) is an error.

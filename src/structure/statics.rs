@@ -3,20 +3,20 @@
 //! and from it the diagrams along both shafts, the support reactions and the tooth forces.
 //!
 //! Conventions (SI, model frame, `crate::dof` order x, y, z, θx, θy, θz):
-//! * deflections y, z [m] and section rotations θy, θz [rad] at every node; the slopes are
+//! * deflections y, z \[m\] and section rotations θy, θz \[rad\] at every node; the slopes are
 //!   dy/dx = θz and dz/dx = −θy (up to the Timoshenko shear strain);
 //! * internal forces from the element end forces f_e = K_e q_e (K_e the element's own
 //!   matrix, `timoshenko.rs`): on the +x face of the cut, as [`Resultants`] of
-//!   `strength/section.rs` (N, Vy, Vz [N], T, My, Mz [N·m]). At the element's first end
+//!   `strength/section.rs` (N, Vy, Vz \[N\], T, My, Mz \[N·m\]). At the element's first end
 //!   (ξ = 0) the cut's +x face belongs to the element's left neighbour, so the resultants
-//!   are −f_e[0..6]; at its second end (ξ = 1) they are +f_e[6..12]. With nodal loads only
+//!   are −f_e\[0..6\]; at its second end (ξ = 1) they are +f_e\[6..12\]. With nodal loads only
 //!   (no gravity) shear is constant and moment linear in each element, and these equal
 //!   the strain recovery of `strength::shaft::section_resultants` (`tests/statics.rs`);
-//! * reactions: the generalized force [N, N·m] each support puts on the shaft at its node,
+//! * reactions: the generalized force \[N, N·m\] each support puts on the shaft at its node,
 //!   −K_s q (q̇ = 0): bearings, axial stops, the load coupling (dynamometer mode) and the
 //!   drive coupling (speed-driven mode);
 //! * tooth forces: the generalized force of the mean mesh on each gear at its centre,
-//!   −k̄_n δ_n v (δ_n = vᵀq, `gear/mesh.rs`): force [N] and moment about the centre [N·m].
+//!   −k̄_n δ_n v (δ_n = vᵀq, `gear/mesh.rs`): force \[N\] and moment about the centre \[N·m\].
 
 use nalgebra::{SVector, Vector6};
 
@@ -27,7 +27,7 @@ use crate::dof::{NODE_DOF, global_dof};
 use crate::error::AnalysisError;
 use crate::strength::section::Resultants;
 
-/// A static external load at a node: (Fx, Fy, Fz) [N] and (Mx, My, Mz) [N·m], model frame.
+/// A static external load at a node: (Fx, Fy, Fz) \[N\] and (Mx, My, Mz) \[N·m\], model frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NodalForce {
     /// 1-based global node.
@@ -39,7 +39,7 @@ pub struct NodalForce {
 /// start) plus any nodal forces.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct StaticLoads {
-    /// Drive torque T [N·m] about +x at `spec.drive_node`.
+    /// Drive torque T \[N·m\] about +x at `spec.drive_node`.
     pub torque: f64,
     pub nodal: Vec<NodalForce>,
 }
@@ -51,18 +51,18 @@ pub struct NodeState {
     pub shaft: usize,
     /// 1-based global node.
     pub node: usize,
-    /// Axial position from the shaft's first node [m].
+    /// Axial position from the shaft's first node \[m\].
     pub x: f64,
-    /// The node's six displacements [m, rad].
+    /// The node's six displacements \[m, rad\].
     pub q: [f64; 6],
 }
 
 impl NodeState {
-    /// Slope dy/dx = θz [rad].
+    /// Slope dy/dx = θz \[rad\].
     pub fn slope_y(&self) -> f64 {
         self.q[5]
     }
-    /// Slope dz/dx = −θy [rad].
+    /// Slope dz/dx = −θy \[rad\].
     pub fn slope_z(&self) -> f64 {
         -self.q[4]
     }
@@ -78,9 +78,9 @@ pub struct ElementEnd {
     pub node: usize,
     /// Station ξ: 0 (first end) or 1 (second end).
     pub station: f64,
-    /// Axial position from the shaft's first node [m].
+    /// Axial position from the shaft's first node \[m\].
     pub x: f64,
-    /// Section resultants on the +x face [N, N·m].
+    /// Section resultants on the +x face \[N, N·m\].
     pub resultants: Resultants,
 }
 
@@ -95,7 +95,7 @@ pub enum Support {
     DriveCoupling,
 }
 
-/// A support's generalized force on the shaft at its node [N, N·m].
+/// A support's generalized force on the shaft at its node \[N, N·m\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Reaction {
     pub support: Support,
@@ -103,7 +103,7 @@ pub struct Reaction {
     pub force: [f64; 6],
 }
 
-/// The mean mesh's generalized force on one gear, at its centre [N, N·m].
+/// The mean mesh's generalized force on one gear, at its centre \[N, N·m\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ToothForce {
     /// 1 or 2.
@@ -115,7 +115,7 @@ pub struct ToothForce {
 /// The static solution and what follows from it.
 #[derive(Debug, Clone)]
 pub struct StaticAnalysis {
-    /// Displacements, model order [m, rad].
+    /// Displacements, model order \[m, rad\].
     pub q: Vec<f64>,
     pub nodes: Vec<NodeState>,
     /// Both ends of every element, shaft by shaft, along each shaft.
@@ -124,7 +124,7 @@ pub struct StaticAnalysis {
     pub tooth_forces: Vec<ToothForce>,
     /// The applied loads as nodal forces (the drive torque included).
     pub applied: Vec<NodalForce>,
-    /// Normal tooth force k̄_n δ_n [N] (positive when the flanks press; 0 without a mesh).
+    /// Normal tooth force k̄_n δ_n \[N\] (positive when the flanks press; 0 without a mesh).
     pub mesh_force: f64,
 }
 
@@ -265,7 +265,7 @@ pub fn static_analysis(
 }
 
 impl StaticAnalysis {
-    /// The end with the largest bending moment |M| = √(My² + Mz²) [N·m].
+    /// The end with the largest bending moment |M| = √(My² + Mz²) \[N·m\].
     pub fn largest_bending_moment(&self) -> Option<&ElementEnd> {
         let m = |e: &&ElementEnd| e.resultants.my.hypot(e.resultants.mz);
         self.ends.iter().max_by(|a, b| m(a).total_cmp(&m(b)))
