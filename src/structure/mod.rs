@@ -11,19 +11,21 @@
 
 pub mod api684;
 pub mod bearing;
+pub mod critical_map;
 pub mod cross_section;
 pub mod disk;
 pub mod harmonic;
 pub mod load_coupling;
 pub mod modal;
 pub mod rayleigh;
+pub mod statics;
 pub mod timoshenko;
 
 use faer::Mat;
 use nalgebra::SMatrix;
 
 use crate::dof::{self, NODE_DOF, global_dof};
-use crate::error::SpecError;
+use crate::error::{AnalysisError, SpecError};
 use crate::gear::mesh::GearMesh;
 use crate::spec::{DriveMode, LoadCouplingSpec, RotorSpec};
 use bearing::{axial_stop_matrices, bearing_matrices};
@@ -176,6 +178,25 @@ impl RotorModel {
     /// c_n v vᵀ is kept apart, as the mesh stiffness is.
     pub fn constant_damping(&self, rayleigh: &Rayleigh) -> Mat<f64> {
         rayleigh.matrix(self.mass.as_ref(), self.stiffness.as_ref()) + &self.damping
+    }
+
+    /// Static displacement (model order) \[m, rad\] under the load `f` \[N, N·m\]:
+    /// (K + k̄_n v vᵀ) q = f, the mean mesh, dense LU with partial pivoting (faer). The one
+    /// static solve of the library: the simulation's start (`simulation/dense.rs`) and
+    /// [`statics`] both call it. A singular system (a free rigid-body motion) is an error.
+    pub fn static_displacement(&self, f: &[f64]) -> Result<Vec<f64>, AnalysisError> {
+        use faer::linalg::solvers::Solve;
+        let k = &self.stiffness + self.mean_mesh_stiffness();
+        let b = Mat::from_fn(f.len(), 1, |i, _| f[i]);
+        let x = k.partial_piv_lu().solve(&b);
+        let out: Vec<f64> = (0..x.nrows()).map(|i| x[(i, 0)]).collect();
+        if out.iter().all(|v| v.is_finite()) {
+            Ok(out)
+        } else {
+            Err(AnalysisError::EigenSolver(
+                "singular system in a dense solve".into(),
+            ))
+        }
     }
 
     /// Number of DOF.
