@@ -1,0 +1,255 @@
+"""The motor and the gearbox as one SSP 1.0 system (fmu_scripts/ssp.py, written to
+target/ssp/MotorGearbox.ssp by fmu_scripts/build_ssp.sh): the archive, its XML against the
+SSP 1.0 schemas that FMPy ships, and the system run by FMPy and by libcosim (and by
+OMSimulator where it is installed).
+
+Run: bash fmu_scripts/test_python.sh, or from the repository root
+     .venv/bin/python -m pytest -q tests/python/test_ssp.py
+
+The two masters run the same 0.1 s from rest, set-point 2500 rpm, h = 1e-4 s. They agree to
+round-off only because the comparison is made the same on both sides:
+* FMPy's simulate_ssp applies no ssd:ParameterBinding: the test hands it the SSD's bindings
+  as its parameter_set (names "instance.variable"), as libcosim applies them;
+* FMPy feeds every connected input 0.0 on the first step, libcosim the FMUs' initial
+  outputs: from rest both are 0 (no current, no speed);
+* FMPy ignores the DefaultExperiment and its OSP step annotation: the test passes the stop
+  time and the step;
+* FMPy's row k is stamped with the step's start time and holds the values at its end.
+"""
+
+import os
+import pathlib
+import zipfile
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+
+from fmu_scripts import ssp
+
+NS = ssp.NS
+T_RUN = 0.1  # [s]
+FILES = {"SystemStructure.ssd", "resources/paper_case.ssv", "resources/HelicalGearRotor.fmu",
+         "resources/DcMotorPI.fmu"}
+SHARED = [("rotor", "drive.speed"), ("motor", "torque"), ("motor", "current")]
+
+
+@pytest.fixture(scope="module")
+def archive(tmp_path_factory, fmu_path, motor_path):
+    """A fresh build of the SSP from the session's FMUs."""
+    return ssp.build(tmp_path_factory.mktemp("ssp") / "MotorGearbox.ssp", rotor=fmu_path,
+                     motor=motor_path)
+
+
+@pytest.fixture(scope="module")
+def ssd(archive):
+    with zipfile.ZipFile(archive) as z:
+        return ET.fromstring(z.read("SystemStructure.ssd"))
+
+
+@pytest.fixture(scope="module")
+def ssv(archive):
+    with zipfile.ZipFile(archive) as z:
+        return ET.fromstring(z.read(ssp.PARAMETER_SET))
+
+
+@pytest.fixture(scope="module")
+def models(fmu_path, motor_path):
+    """FMPy's reading of the two model descriptions (not ssp.py's), by instance name."""
+    return {"rotor": read_model_description(fmu_path),
+            "motor": read_model_description(motor_path)}
+
+
+def components(ssd):
+    return {c.get("name"): c for c in ssd.iterfind("ssd:System/ssd:Elements/ssd:Component", NS)}
+
+
+def test_the_archive_holds_the_system_and_the_fmus(archive, fmu_path, motor_path):
+    with zipfile.ZipFile(archive) as z:
+        assert set(z.namelist()) == FILES
+        assert z.read("resources/HelicalGearRotor.fmu") == pathlib.Path(fmu_path).read_bytes()
+        assert z.read("resources/DcMotorPI.fmu") == pathlib.Path(motor_path).read_bytes()
+
+
+def test_the_built_archive_is_the_fresh_one(archive):
+    """target/ssp/MotorGearbox.ssp (build_ssp.sh, run by test_python.sh) is up to date: the
+    build is reproducible byte for byte."""
+    if os.environ.get("HGR_FMU") or not ssp.SSP.exists():
+        pytest.skip("no target/ssp/MotorGearbox.ssp of the target/fmu FMUs")
+    assert ssp.SSP.read_bytes() == archive.read_bytes()
+
+
+def test_the_xml_validates_against_the_ssp_1_0_schemas(ssd, ssv):
+    from lxml import etree
+    import fmpy.ssp
+    schemas = pathlib.Path(fmpy.ssp.__file__).parent / "schema"
+    for root, xsd in [(ssd, "SystemStructureDescription.xsd"),
+                      (ssv, "SystemStructureParameterValues.xsd")]:
+        schema = etree.XMLSchema(file=str(schemas / xsd))
+        doc = etree.fromstring(ET.tostring(root))
+        assert schema.validate(doc), schema.error_log
+        assert root.get("version") == "1.0"
+    assert ssd.tag == f"{{{NS['ssd']}}}SystemStructureDescription"
+    assert ssv.tag == f"{{{NS['ssv']}}}ParameterSet"
+
+
+def test_the_components_carry_the_fmus_variables(ssd, models):
+    """Every output and (calculated) parameter of each FMU is a connector of its kind, type
+    and unit; of the inputs, the connected ones."""
+    comps = components(ssd)
+    assert {n: c.get("source") for n, c in comps.items()} == ssp.SOURCES
+    connected = {"rotor": {"input_torque"}, "motor": {"shaft_speed"}}
+    for name, md in models.items():
+        want = {v.name: (v.causality, v.type, v.unit) for v in md.modelVariables
+                if v.causality in ("output", "parameter", "calculatedParameter")
+                or v.name in connected[name]}
+        got = {}
+        for c in comps[name].iterfind("ssd:Connectors/ssd:Connector", NS):
+            (t,) = list(c)
+            got[c.get("name")] = (c.get("kind"), t.tag.split("}")[1], t.get("unit"))
+        assert got == want, name
+
+
+def test_the_connections_are_the_two_way_coupling(ssd, models):
+    """cosim_motor.py's exchange: the motor's shaft torque drives the train, the train's
+    drive speed is the motor's; each an output to an input of the same unit."""
+    conns = [tuple(c.get(k) for k in ("startElement", "startConnector", "endElement",
+                                      "endConnector"))
+             for c in ssd.iterfind("ssd:System/ssd:Connections/ssd:Connection", NS)]
+    assert conns == [("motor", "torque", "rotor", "input_torque"),
+                     ("rotor", "drive.speed", "motor", "shaft_speed")]
+    var = {i: {v.name: v for v in md.modelVariables} for i, md in models.items()}
+    for a, ac, b, bc in conns:
+        assert (var[a][ac].causality, var[b][bc].causality) == ("output", "input")
+        assert var[a][ac].unit == var[b][bc].unit
+
+
+def test_the_units_have_si_base_exponents(ssd):
+    units = {u.get("name"): u.find("ssc:BaseUnit", NS).attrib
+             for u in ssd.iterfind("ssd:Units/ssc:Unit", NS)}
+    assert units["N.m"] == {"kg": "1", "m": "2", "s": "-2"}
+    assert units["kg.m2"] == {"kg": "1", "m": "2"}
+    rpm = dict(units["rpm"])
+    assert abs(float(rpm.pop("factor")) - np.pi / 30.0) < 1e-15
+    assert rpm == {"rad": "1", "s": "-1"}
+    used = {t.get("unit") for t in ssd.iter() if t.get("unit")}
+    assert used == set(units)
+
+
+def test_the_parameter_set_is_the_scenarios_bound_to_both(ssd, ssv, models):
+    """The short scenario's start values that differ from the FMUs' own (the set-point at
+    its hold value), each the name of a variable of one FMU only; both components bind the
+    file."""
+    params = {}
+    for p in ssv.iterfind("ssv:Parameters/ssv:Parameter", NS):
+        (t,) = list(p)
+        params[p.get("name")] = (t.tag.split("}")[1], float(t.get("value")))
+    assert params == {"drive.mode": ("Integer", 1), "drive.inertia": ("Real", 0.02),
+                      "load.inertia": ("Real", 0.3), "input_speed": ("Real", 0.0),
+                      "input_torque": ("Real", 0.0), "motor.speed_input": ("Integer", 1),
+                      "motor.J": ("Real", 0.02), "speed_setpoint": ("Real", 2500.0)}
+    names = {i: {v.name for v in md.modelVariables} for i, md in models.items()}
+    for name in params:
+        assert (name in names["rotor"]) != (name in names["motor"]), name
+    for comp in components(ssd).values():
+        (b,) = comp.iterfind("ssd:ParameterBindings/ssd:ParameterBinding", NS)
+        assert b.get("source") == ssp.PARAMETER_SET
+
+
+def test_the_default_experiment(ssd):
+    exp = ssd.find("ssd:DefaultExperiment", NS)
+    assert (float(exp.get("startTime")), float(exp.get("stopTime"))) == (0.0, 1.6)
+    step = exp.find("ssd:Annotations/ssc:Annotation/osp:Algorithm/osp:FixedStepAlgorithm", NS)
+    assert float(step.get("baseStepSize")) == ssp.STEP
+
+
+def fmpy_parameter_set(archive):
+    """The SSD's component bindings as one fmpy ParameterSet of "instance.variable" names,
+    each parameter given to the components that have the variable (SSP: unmatched names
+    are ignored)."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+    system = read_ssd(str(archive)).system  # validates against the schema too
+    out = ParameterSet(name="bindings")
+    with zipfile.ZipFile(archive) as z:
+        for comp in system.elements:
+            md = read_model_description(z.open(comp.source))
+            names = {v.name for v in md.modelVariables}
+            for binding in comp.parameterBindings:
+                for ps in binding.parameterValues:
+                    out.parameters += [Parameter(name=f"{comp.name}.{p.name}", type=p.type,
+                                                 value=p.value)
+                                       for p in ps.parameters if p.name in names]
+    return out
+
+
+@pytest.fixture(scope="module")
+def fmpy_run(archive):
+    from fmpy.ssp.simulation import simulate_ssp
+    result = simulate_ssp(str(archive), stop_time=T_RUN, step_size=ssp.STEP,
+                          parameter_set=fmpy_parameter_set(archive))
+    return result
+
+
+@pytest.fixture(scope="module")
+def libcosim_run(archive, fmpy_run):
+    """libcosim with the file as it is: its bindings, its step annotation; as many steps as
+    FMPy took. The shared outputs by (instance, name)."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    log_output_level(CosimLogLevel.ERROR)  # each component warns of the other's names
+    execution = CosimExecution.from_ssp_file(str(archive))
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    assert execution.step(len(fmpy_run))
+    index = {s.name.decode(): s.index for s in execution.slave_infos()}
+    values = {}
+    for inst, name in SHARED:
+        refs = {v.name.decode(): v.reference for v in execution.slave_variables(index[inst])}
+        (values[inst, name],) = observer.last_real_values(index[inst], [refs[name]])
+    return execution.status().current_time, values
+
+
+def test_fmpy_and_libcosim_run_the_system_alike(fmpy_run, libcosim_run):
+    t_ns, values = libcosim_run
+    n = len(fmpy_run)
+    assert n == round(T_RUN / ssp.STEP)
+    assert t_ns == n * round(ssp.STEP * 1e9)  # libcosim stepped with the SSD's step
+    last = fmpy_run[-1]
+    for inst, name in SHARED:
+        a, b = float(last[f"{inst}.{name}"]), values[inst, name]
+        print(f"{inst}.{name}: FMPy {a!r}, libcosim {b!r}, difference {a - b:.3g}")
+        assert abs(a - b) <= 1e-9 * abs(b), (inst, name, a, b)
+
+
+def test_the_run_is_the_torque_driven_coupling(fmpy_run):
+    """Not a run at rest: the parameter set took (torque-driven train, the motor's speed
+    from it, the set-point), and the speed exchanged is the train's."""
+    speed, shaft = fmpy_run["rotor.drive.speed"], fmpy_run["motor.shaft_speed"]
+    torque, input_torque = fmpy_run["motor.torque"], fmpy_run["rotor.input_torque"]
+    assert np.array_equal(speed, shaft) and np.array_equal(torque, input_torque)
+    assert 0.0 < speed[-1] < 2500.0
+    assert np.all(np.diff(speed[:200]) > 0.0)
+
+
+def test_omsimulator_runs_the_system(archive):
+    """Where OMSimulator is installed (docs/fmu.md, "Building OMSimulator"): it imports the
+    file and runs it to the end with the same step."""
+    capi = pytest.importorskip(
+        "OMSimulator.capi", reason="OMSimulator is not importable: build it from source "
+        "(docs/fmu.md, Building OMSimulator) and put the install's lib/x86_64-linux-gnu on "
+        "PYTHONPATH")
+    oms = capi.Capi
+    model, status = oms.importFile(str(archive))
+    assert status == 0, status
+    root = f"{model}.{ssp.SYSTEM}"
+    assert oms.setStopTime(model, T_RUN) == 0
+    assert oms.setFixedStepSize(root, ssp.STEP) == 0
+    for call in (oms.instantiate, oms.initialize, oms.simulate):
+        assert call(model) == 0, call
+    speed, status = oms.getReal(f"{root}.rotor.drive.speed")
+    print(f"OMSimulator rotor.drive.speed {speed!r}")
+    assert status == 0 and 0.0 < speed < 2500.0, (speed, status)
+    oms.terminate(model)
+    oms.delete(model)
