@@ -14,7 +14,10 @@ round-off only because the comparison is made the same on both sides:
   outputs: from rest both are 0 (no current, no speed);
 * FMPy ignores the DefaultExperiment and its OSP step annotation: the test passes the stop
   time and the step;
-* FMPy's row k is stamped with the step's start time and holds the values at its end.
+* FMPy's row k is stamped with the step's start time and holds the values at its end;
+* the SSD lists only the connected inputs: FMPy's simulate_ssp wires an unconnected input
+  connector to the source of the connection matched before it (with every input listed,
+  rotor.drive.speed would drive motor.speed_setpoint and motor.torque rotor.load_torque).
 """
 
 import os
@@ -186,9 +189,8 @@ def fmpy_parameter_set(archive):
 @pytest.fixture(scope="module")
 def fmpy_run(archive):
     from fmpy.ssp.simulation import simulate_ssp
-    result = simulate_ssp(str(archive), stop_time=T_RUN, step_size=ssp.STEP,
-                          parameter_set=fmpy_parameter_set(archive))
-    return result
+    return simulate_ssp(str(archive), stop_time=T_RUN, step_size=ssp.STEP,
+                        parameter_set=fmpy_parameter_set(archive))
 
 
 @pytest.fixture(scope="module")
