@@ -340,3 +340,57 @@ fn the_torque_driven_mode_is_refused() {
     assert_eq!(err, HarmonicError::FreeTrain);
     assert!(err.to_string().contains("singular"), "{err}");
 }
+
+/// The paper case's unbalance response (gear 1's unbalance, gear-1 orbit) peaks at its 1X
+/// critical speeds: a second method, the crossings of the undamped gyroscopic frequency
+/// curves with the 1X line (`modal::critical_speeds`, mean mesh). Each response peak
+/// between 500 and 9,000 rpm, refined by golden section, lies within 3e-3 of a critical
+/// speed: the lateral ones within 4.2e-4, the torsional one at 973 rpm (which the helical
+/// mesh couples into the orbit, ζ = 0.008) 2.7e-3 off.
+#[test]
+fn unbalance_response_peaks_at_the_critical_speeds() {
+    use helical_gear_rotor::structure::modal::{ModeKind, critical_speeds};
+    let spec = RotorSpec::paper();
+    let h = HarmonicModel::new(&spec, HarmonicDamping::default()).unwrap();
+    let node = spec.gear_pair.as_ref().unwrap().gear1_node;
+    let major = |rpm: f64| {
+        let u = h.unbalance_response(rpm * RPM).unwrap();
+        u[0].response.orbit(&h, node).major()
+    };
+    let grid: Vec<f64> = (0..=340).map(|k| 500.0 + 25.0 * k as f64).collect();
+    let amp: Vec<f64> = grid.iter().map(|&r| major(r)).collect();
+    let mut peaks = vec![];
+    for k in 1..grid.len() - 1 {
+        if amp[k] > amp[k - 1] && amp[k] >= amp[k + 1] {
+            // Golden section on [grid[k-1], grid[k+1]].
+            let (mut a, mut b) = (grid[k - 1], grid[k + 1]);
+            let g = (5f64.sqrt() - 1.0) / 2.0;
+            while b - a > 0.01 {
+                let (c, d) = (b - g * (b - a), a + g * (b - a));
+                if major(c) > major(d) {
+                    b = d;
+                } else {
+                    a = c;
+                }
+            }
+            peaks.push(0.5 * (a + b));
+        }
+    }
+    let model = h.model();
+    let km = model.mean_mesh_stiffness();
+    let crit: Vec<f64> = critical_speeds(model, Some(km.as_ref()), (400.0, 9500.0), 1.0, 16, 49)
+        .unwrap()
+        .into_iter()
+        .filter(|c| c.kind != ModeKind::Axial)
+        .map(|c| c.speed_rpm)
+        .collect();
+    println!("response peaks {peaks:?}\n1X critical speeds {crit:?}");
+    assert!(peaks.len() >= 3, "{peaks:?}");
+    for p in &peaks {
+        let nearest = crit
+            .iter()
+            .map(|c| (p / c - 1.0).abs())
+            .fold(f64::MAX, f64::min);
+        assert!(nearest < 3e-3, "peak at {p} rpm, critical speeds {crit:?}");
+    }
+}
