@@ -11,6 +11,7 @@ use crate::dof::global_dof;
 use crate::error::AnalysisError;
 use crate::gear::backlash::ContactState;
 use crate::gear::eccentric_mass::{DOF_THETA_X, NODE_DOFS};
+use crate::solver::dense_lu;
 use crate::solver::newmark::NewmarkConstants;
 use crate::spec::DriveMode;
 
@@ -119,7 +120,7 @@ impl System {
             bordered[(n, i)] = w;
             rhs[(i, 0)] -= a * w;
         }
-        let mut q = solve_dense(bordered, rhs)?;
+        let mut q = dense_lu::solve(bordered, rhs)?;
         q.truncate(n);
         Ok(q)
     }
@@ -132,7 +133,7 @@ pub(super) fn acceleration(
     qd: &[f64],
 ) -> Result<Vec<f64>, AnalysisError> {
     let rhs = col(&sys.f) - &sys.c * col(qd) - &sys.k * col(q);
-    solve_dense(sys.m, rhs)
+    dense_lu::solve(sys.m, rhs)
 }
 
 /// Newmark increment Δq of a dense system: K̄ Δq = F − K q + M(a2 q̇ + a3 q̈) + C(a4 q̇ + a5 q̈)
@@ -150,24 +151,10 @@ pub(super) fn newmark_dense(
     let wc = &qd * faer::Scale(a[4]) + &qdd * faer::Scale(a[5]);
     let rhs = col(&sys.f) - &sys.k * &q + &sys.m * &wm + &sys.c * &wc;
     let kbar = &sys.k + &sys.m * faer::Scale(a[0]) + &sys.c * faer::Scale(a[1]);
-    solve_dense(kbar, rhs)
+    dense_lu::solve(kbar, rhs)
 }
 
 /// A column vector.
 pub(super) fn col(v: &[f64]) -> Mat<f64> {
     Mat::from_fn(v.len(), 1, |i, _| v[i])
-}
-
-/// Dense LU solve A x = b (faer, partial pivoting); a non-finite result is an error.
-fn solve_dense(a: Mat<f64>, b: Mat<f64>) -> Result<Vec<f64>, AnalysisError> {
-    use faer::linalg::solvers::Solve;
-    let x = a.partial_piv_lu().solve(&b);
-    let out: Vec<f64> = (0..x.nrows()).map(|i| x[(i, 0)]).collect();
-    if out.iter().all(|v| v.is_finite()) {
-        Ok(out)
-    } else {
-        Err(AnalysisError::EigenSolver(
-            "singular system in a dense solve".into(),
-        ))
-    }
 }

@@ -27,6 +27,7 @@ use nalgebra::SMatrix;
 use crate::dof::{self, NODE_DOF, global_dof};
 use crate::error::{AnalysisError, SpecError};
 use crate::gear::mesh::GearMesh;
+use crate::solver::dense_lu;
 use crate::spec::{DriveMode, LoadCouplingSpec, RotorSpec};
 use bearing::{axial_stop_matrices, bearing_matrices};
 use disk::Disk;
@@ -185,18 +186,8 @@ impl RotorModel {
     /// static solve of the library: the simulation's start (`simulation/dense.rs`) and
     /// [`statics`] both call it. A singular system (a free rigid-body motion) is an error.
     pub fn static_displacement(&self, f: &[f64]) -> Result<Vec<f64>, AnalysisError> {
-        use faer::linalg::solvers::Solve;
         let k = &self.stiffness + self.mean_mesh_stiffness();
-        let b = Mat::from_fn(f.len(), 1, |i, _| f[i]);
-        let x = k.partial_piv_lu().solve(&b);
-        let out: Vec<f64> = (0..x.nrows()).map(|i| x[(i, 0)]).collect();
-        if out.iter().all(|v| v.is_finite()) {
-            Ok(out)
-        } else {
-            Err(AnalysisError::EigenSolver(
-                "singular system in a dense solve".into(),
-            ))
-        }
+        dense_lu::solve(k, Mat::from_fn(f.len(), 1, |i, _| f[i]))
     }
 
     /// Number of DOF.
