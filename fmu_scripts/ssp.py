@@ -3,8 +3,8 @@
 Run:  .venv/bin/python -m fmu_scripts.ssp [--out PATH]   (or bash fmu_scripts/build_ssp.sh)
 from the repository root; builds the two FMUs when missing (fmu_scripts/hgr/fmu.py).
 
-The archive holds SystemStructure.ssd, resources/HelicalGearRotor.fmu,
-resources/DcMotorPI.fmu and the parameter set resources/paper_case.ssv. Everything in the
+The archive holds SystemStructure.ssd and, in its resources folder, HelicalGearRotor.fmu,
+DcMotorPI.fmu and the parameter set paper_case.ssv. Everything in the
 XML is read from the FMUs' own modelDescription.xml: the connectors (names, kinds, types,
 units), the unit definitions and the start values the parameter set leaves out. The system
 is the two-way coupling of fmu_scripts/cosim_motor.py:
@@ -37,9 +37,11 @@ for _prefix, _uri in NS.items():
 
 SSP = ROOT / "target/ssp/MotorGearbox.ssp"
 SYSTEM = "MotorGearbox"
-PARAMETER_SET = "resources/paper_case.ssv"
+# The archive's resources folder (SSP's place for what the system references).
+RESOURCES = "resources"
+PARAMETER_SET = f"{RESOURCES}/paper_case.ssv"
 # instance name -> the FMU's path inside the archive
-SOURCES = {"motor": "resources/DcMotorPI.fmu", "rotor": "resources/HelicalGearRotor.fmu"}
+SOURCES = {"motor": f"{RESOURCES}/DcMotorPI.fmu", "rotor": f"{RESOURCES}/HelicalGearRotor.fmu"}
 # (start element, start connector, end element, end connector): cosim_motor.py's exchange
 CONNECTIONS = [("motor", "torque", "rotor", "input_torque"),
                ("rotor", "drive.speed", "motor", "shaft_speed")]

@@ -33,8 +33,9 @@ from fmu_scripts import ssp
 
 NS = ssp.NS
 T_RUN = 0.1  # [s]
-FILES = {"SystemStructure.ssd", "resources/paper_case.ssv", "resources/HelicalGearRotor.fmu",
-         "resources/DcMotorPI.fmu"}
+RES = "resources"  # the archive's folder, not the repository's
+FILES = {"SystemStructure.ssd", f"{RES}/paper_case.ssv", f"{RES}/HelicalGearRotor.fmu",
+         f"{RES}/DcMotorPI.fmu"}
 SHARED = [("rotor", "drive.speed"), ("motor", "torque"), ("motor", "current")]
 
 
@@ -71,8 +72,8 @@ def components(ssd):
 def test_the_archive_holds_the_system_and_the_fmus(archive, fmu_path, motor_path):
     with zipfile.ZipFile(archive) as z:
         assert set(z.namelist()) == FILES
-        assert z.read("resources/HelicalGearRotor.fmu") == pathlib.Path(fmu_path).read_bytes()
-        assert z.read("resources/DcMotorPI.fmu") == pathlib.Path(motor_path).read_bytes()
+        assert z.read(f"{RES}/HelicalGearRotor.fmu") == pathlib.Path(fmu_path).read_bytes()
+        assert z.read(f"{RES}/DcMotorPI.fmu") == pathlib.Path(motor_path).read_bytes()
 
 
 def test_the_built_archive_is_the_fresh_one(archive):
