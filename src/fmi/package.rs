@@ -1,12 +1,15 @@
 //! The FMU packager shared by every FMU built on this layer (`package-fmu` of this
 //! package, `package-dc-motor` of `fmu_scripts/dc_motor`).
 //!
-//! Arguments: `[--lib PATH] [--out PATH] [--resource FILE]...`
+//! Arguments: `[--lib PATH] [--out PATH] [--resource FILE]... [--binary PLATFORM=PATH]...`
 //! Contents: `modelDescription.xml`; `binaries/linux64/<modelIdentifier>.so` (the renamed
-//! cdylib); `resources/` = every file of the package's `resources/` directory if it
-//! exists, plus each `--resource FILE`; and `documentation/index.html`, generated from the
-//! variable table. Refuses to package when the XML's guid is stale (the binary would
-//! reject the XML) or belongs to another build.
+//! cdylib of `--lib`); `binaries/<PLATFORM>/<modelIdentifier>.<ext>` for each `--binary`
+//! (prebuilt on another machine: [`PLATFORMS`] lists the names and extensions); `resources/`
+//! = every file of the package's `resources/` directory if it exists, plus each
+//! `--resource FILE`; and `documentation/index.html`, generated from the variable table.
+//! Refuses to package when the XML's guid is stale (the binary would reject the XML) or
+//! belongs to another build, and refuses a `--binary` of an unknown platform, a missing
+//! file, the wrong extension or a platform given twice.
 
 use super::docs;
 use super::guid;
@@ -26,6 +29,52 @@ pub struct PackageSpec<'a> {
     pub default_out: &'a Path,
     /// HTML paragraph(s) describing the model, for `documentation/index.html`.
     pub description_html: &'a str,
+}
+
+/// The FMI 2.0 platform folders a binary may go to, with the extension its file must have.
+pub const PLATFORMS: [(&str, &str); 5] = [
+    ("linux64", "so"),
+    ("linux32", "so"),
+    ("win64", "dll"),
+    ("win32", "dll"),
+    ("darwin64", "dylib"),
+];
+
+/// Checks that `path` exists and has the extension of `platform`; returns the platform's
+/// `(folder, extension)`.
+pub fn check_binary(platform: &str, path: &Path) -> Result<(&'static str, &'static str), String> {
+    let Some(&(folder, ext)) = PLATFORMS.iter().find(|(p, _)| *p == platform) else {
+        let names: Vec<_> = PLATFORMS.iter().map(|(p, _)| *p).collect();
+        return Err(format!(
+            "unknown platform {platform:?} (known: {})",
+            names.join(", ")
+        ));
+    };
+    let has_ext = path
+        .extension()
+        .is_some_and(|e| e.to_string_lossy().eq_ignore_ascii_case(ext));
+    if !has_ext {
+        return Err(format!(
+            "{platform} needs a .{ext} file, got {}",
+            path.display()
+        ));
+    }
+    if !path.is_file() {
+        return Err(format!("{}: no such file", path.display()));
+    }
+    Ok((folder, ext))
+}
+
+/// Parses one `--binary` value, `PLATFORM=PATH`, and checks it ([`check_binary`]).
+pub fn parse_binary(value: &str) -> Result<(&'static str, &'static str, PathBuf), String> {
+    let (platform, path) = value
+        .split_once('=')
+        .filter(|(p, f)| !p.is_empty() && !f.is_empty())
+        .ok_or_else(|| format!("--binary {value:?}: expected PLATFORM=PATH"))?;
+    let path = PathBuf::from(path);
+    let (folder, ext) =
+        check_binary(platform, &path).map_err(|e| format!("--binary {value}: {e}"))?;
+    Ok((folder, ext, path))
 }
 
 fn fail(msg: &str) -> ! {
@@ -53,7 +102,8 @@ pub fn run(spec: &PackageSpec<'_>) {
     let info = spec.info;
     let model_identifier = info.model_identifier;
     let root = spec.root;
-    let mut lib = spec.default_lib.to_path_buf();
+    let mut lib: Option<PathBuf> = None;
+    let mut extra: Vec<(&'static str, &'static str, PathBuf)> = Vec::new();
     let mut out = spec.default_out.to_path_buf();
     let mut resources: Vec<(String, PathBuf)> = Vec::new();
     let res_dir = root.join("resources");
@@ -74,7 +124,14 @@ pub fn run(spec: &PackageSpec<'_>) {
                 .unwrap_or_else(|| fail(&format!("{a} needs a value")))
         };
         match a.as_str() {
-            "--lib" => lib = PathBuf::from(value()),
+            "--lib" => lib = Some(PathBuf::from(value())),
+            "--binary" => {
+                let b = parse_binary(&value()).unwrap_or_else(|e| fail(&e));
+                if extra.iter().any(|(p, _, _)| *p == b.0) {
+                    fail(&format!("--binary {}: the platform is given twice", b.0));
+                }
+                extra.push(b);
+            }
             "--out" => out = PathBuf::from(value()),
             "--resource" => {
                 let p = PathBuf::from(value());
@@ -89,6 +146,18 @@ pub fn run(spec: &PackageSpec<'_>) {
         }
     }
 
+    let mut binaries = match (lib, extra.iter().position(|(p, _, _)| *p == "linux64")) {
+        (Some(_), Some(_)) => fail("linux64 is given twice: by --lib and by --binary linux64=…"),
+        (None, Some(i)) => vec![extra.remove(i)],
+        (lib, None) => {
+            let lib = lib.unwrap_or_else(|| spec.default_lib.to_path_buf());
+            check_binary("linux64", &lib).unwrap_or_else(|e| fail(&format!("--lib: {e}")));
+            vec![("linux64", "so", lib)]
+        }
+    };
+    extra.sort_by_key(|(p, _, _)| PLATFORMS.iter().position(|(q, _)| q == p));
+    binaries.extend(extra);
+
     let xml_path = root.join("modelDescription/modelDescription.xml");
     let xml = std::fs::read_to_string(&xml_path)
         .unwrap_or_else(|e| fail(&format!("{}: {e}", xml_path.display())));
@@ -102,7 +171,14 @@ pub fn run(spec: &PackageSpec<'_>) {
     if computed != info.guid || info.xml_guid != info.guid {
         fail("the package-fmu binary was built from another modelDescription.xml: rebuild");
     }
-    let so = std::fs::read(&lib).unwrap_or_else(|e| fail(&format!("{}: {e}", lib.display())));
+    let binaries: Vec<(String, Vec<u8>)> = binaries
+        .iter()
+        .map(|(folder, ext, path)| {
+            let bytes =
+                std::fs::read(path).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+            (format!("binaries/{folder}/{model_identifier}.{ext}"), bytes)
+        })
+        .collect();
 
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).unwrap_or_else(|e| fail(&format!("{}: {e}", dir.display())));
@@ -119,7 +195,9 @@ pub fn run(spec: &PackageSpec<'_>) {
             .unwrap_or_else(|e| fail(&format!("writing {name}: {e}")));
     };
     add("modelDescription.xml", xml.as_bytes());
-    add(&format!("binaries/linux64/{model_identifier}.so"), &so);
+    for (name, bytes) in &binaries {
+        add(name, bytes);
+    }
     for (name, path) in &resources {
         let bytes =
             std::fs::read(path).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
@@ -131,9 +209,14 @@ pub fn run(spec: &PackageSpec<'_>) {
     );
     zip.finish()
         .unwrap_or_else(|e| fail(&format!("finishing {}: {e}", out.display())));
+    let platforms: Vec<_> = binaries
+        .iter()
+        .map(|(name, _)| name.split('/').nth(1).unwrap_or_default())
+        .collect();
     println!(
-        "wrote {} ({} resource file(s))",
+        "wrote {} ({}; {} resource file(s))",
         out.display(),
+        platforms.join(", "),
         resources.len()
     );
 }

@@ -1,0 +1,195 @@
+//! The packager (`src/fmi/package.rs`) through the `package-fmu` binary, on dummy
+//! binaries: `--binary win64=… --binary darwin64=…` adds
+//! `binaries/<platform>/<modelIdentifier>.<ext>` byte for byte and leaves every other entry
+//! as the package without them has it; bad `--binary` arguments are refused with a message.
+
+#![cfg(feature = "fmi")]
+
+use std::collections::BTreeMap;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const ID: &str = "HelicalGearRotor";
+
+/// A fresh directory under the system's temp dir, removed on drop.
+struct TempDir(PathBuf);
+
+impl TempDir {
+    fn new(name: &str) -> Self {
+        let dir = std::env::temp_dir().join(format!("hgr_package_{name}_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        Self(dir)
+    }
+
+    /// Writes `bytes` to `name` in the directory; returns its path.
+    fn file(&self, name: &str, bytes: &[u8]) -> PathBuf {
+        let p = self.0.join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn package(args: &[String]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_package-fmu"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn arg(s: impl AsRef<std::ffi::OsStr>) -> String {
+    s.as_ref().to_string_lossy().into_owned()
+}
+
+/// Every entry of the zip at `path`, by name.
+fn entries(path: &Path) -> BTreeMap<String, Vec<u8>> {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    let mut out = BTreeMap::new();
+    for i in 0..zip.len() {
+        let mut f = zip.by_index(i).unwrap();
+        let mut bytes = Vec::new();
+        f.read_to_end(&mut bytes).unwrap();
+        out.insert(f.name().unwrap().into_owned(), bytes);
+    }
+    out
+}
+
+#[test]
+fn extra_binaries_are_merged_byte_for_byte() {
+    let dir = TempDir::new("merge");
+    let so = dir.file("libhelical_gear_rotor.so", b"\x7fELF dummy linux64");
+    let dll = dir.file("helical_gear_rotor.dll", b"MZ dummy win64\0\xff");
+    let dylib = dir.file(
+        "libhelical_gear_rotor.dylib",
+        b"\xcf\xfa\xed\xfe dummy darwin64",
+    );
+    let plain = dir.0.join("plain.fmu");
+    let merged = dir.0.join("merged.fmu");
+
+    let base = ["--lib".into(), arg(&so), "--out".into()];
+    let out = package(&[&base[..], &[arg(&plain)]].concat());
+    assert!(out.status.success(), "{out:?}");
+    let out = package(
+        &[
+            &base[..],
+            &[
+                arg(&merged),
+                "--binary".into(),
+                format!("darwin64={}", arg(&dylib)),
+                "--binary".into(),
+                format!("win64={}", arg(&dll)),
+            ],
+        ]
+        .concat(),
+    );
+    assert!(out.status.success(), "{out:?}");
+    assert!(
+        String::from_utf8_lossy(&out.stdout).contains("linux64, win64, darwin64"),
+        "{out:?}"
+    );
+
+    let plain = entries(&plain);
+    let mut merged = entries(&merged);
+    for (name, source) in [
+        (format!("binaries/linux64/{ID}.so"), &so),
+        (format!("binaries/win64/{ID}.dll"), &dll),
+        (format!("binaries/darwin64/{ID}.dylib"), &dylib),
+    ] {
+        let bytes = merged
+            .get(&name)
+            .unwrap_or_else(|| panic!("{name} missing"));
+        assert_eq!(bytes, &std::fs::read(source).unwrap(), "{name}");
+    }
+    merged.remove(&format!("binaries/win64/{ID}.dll"));
+    merged.remove(&format!("binaries/darwin64/{ID}.dylib"));
+    assert_eq!(
+        merged.keys().collect::<Vec<_>>(),
+        plain.keys().collect::<Vec<_>>()
+    );
+    assert_eq!(merged, plain, "the other entries changed");
+    let xml = std::fs::read(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml"),
+    )
+    .unwrap();
+    assert_eq!(merged["modelDescription.xml"], xml);
+}
+
+#[test]
+fn bad_binary_arguments_are_refused() {
+    let dir = TempDir::new("refuse");
+    let so = dir.file("libhelical_gear_rotor.so", b"linux64");
+    let dll = dir.file("helical_gear_rotor.dll", b"win64");
+    let other_dll = dir.file("other.dll", b"win64 again");
+    let dylib = dir.file("libhelical_gear_rotor.dylib", b"darwin64");
+    let out_path = dir.0.join("refused.fmu");
+    let missing = dir.0.join("missing.dll");
+    let cases: [(&str, Vec<String>, &str); 8] = [
+        (
+            "unknown platform",
+            vec![format!("win128={}", arg(&dll))],
+            "unknown platform \"win128\" (known: linux64, linux32, win64, win32, darwin64)",
+        ),
+        (
+            "missing file",
+            vec![format!("win64={}", arg(&missing))],
+            "missing.dll: no such file",
+        ),
+        (
+            "wrong extension",
+            vec![format!("win64={}", arg(&dylib))],
+            "win64 needs a .dll file",
+        ),
+        (
+            "wrong extension",
+            vec![format!("darwin64={}", arg(&so))],
+            "darwin64 needs a .dylib file",
+        ),
+        (
+            "same platform twice",
+            vec![
+                format!("win64={}", arg(&dll)),
+                format!("win64={}", arg(&other_dll)),
+            ],
+            "--binary win64: the platform is given twice",
+        ),
+        (
+            "linux64 besides --lib",
+            vec![format!("linux64={}", arg(&so))],
+            "linux64 is given twice",
+        ),
+        (
+            "no PLATFORM=PATH",
+            vec![arg(&dll)],
+            "expected PLATFORM=PATH",
+        ),
+        (
+            "empty path",
+            vec!["win64=".into()],
+            "expected PLATFORM=PATH",
+        ),
+    ];
+    for (what, binaries, message) in cases {
+        let mut args = vec!["--lib".into(), arg(&so), "--out".into(), arg(&out_path)];
+        for b in binaries {
+            args.extend(["--binary".into(), b]);
+        }
+        let out = package(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{what}: accepted");
+        assert!(
+            stderr.contains(message),
+            "{what}: {stderr:?} lacks {message:?}"
+        );
+        assert!(!out_path.exists(), "{what}: wrote {}", out_path.display());
+    }
+    let out = package(&["--binary".into()]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--binary needs a value"));
+}
