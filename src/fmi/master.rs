@@ -5,7 +5,9 @@
 //! The FMU's logger is variadic and Rust cannot define a variadic function, so [`logger`]
 //! takes the one string the FMU passes after its `"%s"` format as a fixed argument. The
 //! x86-64 (System V and Windows) and AArch64 Linux calling conventions pass it the same
-//! way; Apple's AArch64 convention, which puts variadic arguments on the stack, does not.
+//! way. Apple's AArch64 convention puts variadic arguments on the stack: there the logger
+//! takes the three unused argument registers x5–x7 as padding, so that the message is its
+//! first stack argument, where the caller put it (untested: no Apple machine here).
 
 use std::ffi::{CStr, c_char, c_void};
 use std::sync::Mutex;
@@ -43,9 +45,45 @@ impl LogSink {
 ///
 /// # Safety
 /// `env` is NULL or a `LogSink` that outlives the instance; the strings are NUL-terminated.
+#[cfg(not(all(target_arch = "aarch64", target_vendor = "apple")))]
 pub unsafe extern "C" fn logger(
     env: fmi2ComponentEnvironment,
     _instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    message: *const c_char,
+) {
+    // SAFETY: the caller's contract above.
+    unsafe { record(env, status, category, format, message) }
+}
+
+/// The logger of Apple AArch64: `_x5`–`_x7` fill the argument registers the variadic call
+/// leaves unused, so that `message` is read from the stack (module docs).
+///
+/// # Safety
+/// As for the logger of the other targets.
+#[cfg(all(target_arch = "aarch64", target_vendor = "apple"))]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn logger(
+    env: fmi2ComponentEnvironment,
+    _instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    _x5: usize,
+    _x6: usize,
+    _x7: usize,
+    message: *const c_char,
+) {
+    // SAFETY: the caller's contract above.
+    unsafe { record(env, status, category, format, message) }
+}
+
+/// # Safety
+/// As for [`logger`].
+unsafe fn record(
+    env: fmi2ComponentEnvironment,
     status: fmi2Status,
     category: fmi2String,
     format: fmi2String,
@@ -72,6 +110,7 @@ pub unsafe extern "C" fn logger(
 }
 
 /// The logger's fixed-argument type.
+#[cfg(not(all(target_arch = "aarch64", target_vendor = "apple")))]
 type FixedLogger = unsafe extern "C" fn(
     fmi2ComponentEnvironment,
     fmi2String,
@@ -81,11 +120,25 @@ type FixedLogger = unsafe extern "C" fn(
     *const c_char,
 );
 
+/// The logger's fixed-argument type on Apple AArch64.
+#[cfg(all(target_arch = "aarch64", target_vendor = "apple"))]
+type FixedLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    usize,
+    usize,
+    usize,
+    *const c_char,
+);
+
 /// Callbacks whose logger writes to `sink` (discards with `None`); no memory functions.
 pub fn callbacks(sink: Option<&LogSink>) -> fmi2CallbackFunctions {
     fmi2CallbackFunctions {
-        // SAFETY: the FMU calls the logger with exactly one string after the format, which
-        // the supported calling conventions pass like a fixed argument (module docs).
+        // SAFETY: the FMU calls the logger with exactly one string after the format, where
+        // this target's `FixedLogger` reads it (module docs).
         logger: Some(unsafe { std::mem::transmute::<FixedLogger, fmi2LoggerFn>(logger) }),
         allocateMemory: None,
         freeMemory: None,

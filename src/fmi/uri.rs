@@ -27,11 +27,16 @@ fn percent_decode(s: &str) -> Result<String, String> {
 /// The local path of a `file:` URI. Accepted forms: `file:///abs`, `file:/abs`,
 /// `file:////abs` (extra slashes collapse: the path stays absolute),
 /// `file://localhost/abs`, percent-encoded characters, and for lenience a plain absolute
-/// path. A query or fragment is ignored. Other hosts and schemes are refused.
+/// path. A query or fragment is ignored. Other hosts and schemes are refused. On Windows
+/// also `file:///C:/dir` and, for lenience, `file://C:/dir` and a plain `C:\dir`.
 pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
     let uri = uri.trim();
     if uri.is_empty() {
         return Err("empty resource location".into());
+    }
+    #[cfg(windows)]
+    if has_drive(uri) {
+        return Ok(PathBuf::from(uri));
     }
     let rest = match uri.get(..5) {
         Some(s) if s.eq_ignore_ascii_case("file:") => &uri[5..],
@@ -46,6 +51,10 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
             Some(i) => (&after[..i], &after[i..]),
             None => (after, "/"),
         };
+        #[cfg(windows)]
+        if has_drive(after) {
+            return Ok(PathBuf::from(percent_decode(after)?));
+        }
         if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
             return Err(format!(
                 "{uri:?} names host {host:?}: only local files are supported"
@@ -60,13 +69,20 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
     let decoded = percent_decode(path)?;
     let trimmed = decoded.trim_start_matches('/');
     #[cfg(windows)]
-    {
-        // file:///C:/dir -> C:/dir
-        if trimmed.len() >= 2 && trimmed.as_bytes()[1] == b':' {
-            return Ok(PathBuf::from(trimmed));
-        }
+    if has_drive(trimmed) {
+        return Ok(PathBuf::from(trimmed));
     }
     Ok(PathBuf::from(format!("/{trimmed}")))
+}
+
+/// Whether `s` starts with a drive, `C:` followed by a separator or nothing.
+#[cfg(windows)]
+fn has_drive(s: &str) -> bool {
+    let b = s.as_bytes();
+    b.len() >= 2
+        && b[0].is_ascii_alphabetic()
+        && b[1] == b':'
+        && matches!(b.get(2), None | Some(b'/' | b'\\'))
 }
 
 #[cfg(test)]
@@ -98,6 +114,20 @@ mod tests {
         assert_eq!(p("file:///tmp/x?query#frag"), PathBuf::from("/tmp/x"));
         assert_eq!(p("/plain/abs"), PathBuf::from("/plain/abs"));
         assert_eq!(p("file://localhost"), PathBuf::from("/"));
+    }
+
+    #[cfg(windows)]
+    #[test]
+    fn windows_drives() {
+        assert_eq!(
+            p("file:///C:/fmu/resources"),
+            PathBuf::from("C:/fmu/resources")
+        );
+        assert_eq!(p("file:/C:/fmu"), PathBuf::from("C:/fmu"));
+        assert_eq!(p("file:///c%3A/a%20b"), PathBuf::from("c:/a b"));
+        assert_eq!(p("file://C:/fmu"), PathBuf::from("C:/fmu"));
+        assert_eq!(p("C:\\fmu\\resources"), PathBuf::from("C:\\fmu\\resources"));
+        assert!(resource_path("file://server/share").is_err());
     }
 
     #[test]
