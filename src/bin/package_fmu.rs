@@ -1,10 +1,11 @@
 //! `package-fmu`: writes `target/fmu/<modelIdentifier>.fmu` from the built cdylib.
 //!
-//! Usage: `package-fmu [--lib PATH] [--out PATH] [--resource FILE]...`
+//! Usage: `package-fmu [--lib PATH] [--out PATH] [--resource FILE]... [--binary PLATFORM=PATH]...`
 //! Contents: `modelDescription.xml`; `binaries/linux64/<modelIdentifier>.so` (the renamed
 //! `libhelical_gear_rotor.so`); `resources/` = every file of the repository's
 //! `resources/` directory if it exists, plus each `--resource FILE`; and
-//! `documentation/index.html`, generated from the variable table.
+//! `documentation/index.html`, generated from the variable table; with each `--binary`
+//! (`win64=…dll`, `darwin64=…dylib`, …) the prebuilt binary of another platform.
 //! Refuses to package when the XML's guid is stale (the binary would reject the XML).
 //! The packager itself is `helical_gear_rotor::fmi::package`, shared with the DC motor FMU.
 

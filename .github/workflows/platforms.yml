@@ -1,0 +1,108 @@
+# Builds the rotor's cdylib on Linux, Windows and macOS, merges the three into one
+# HelicalGearRotor.fmu (package-fmu --binary, docs/fmu.md#platforms) and runs the FMPy
+# tests of tests/python/test_fmu.py against that FMU on each of the three systems.
+# UNTESTED: written without access to GitHub's hosted runners; the local CI is .ci/run,
+# which does not call this workflow.
+name: platforms
+
+on:
+  workflow_dispatch:
+  push:
+    branches: [main]
+
+jobs:
+  cdylib:
+    strategy:
+      fail-fast: false
+      matrix:
+        include:
+          - os: ubuntu-latest
+            platform: linux64
+            file: libhelical_gear_rotor.so
+          - os: windows-latest
+            platform: win64
+            file: helical_gear_rotor.dll
+          - os: macos-latest
+            platform: darwin64
+            file: libhelical_gear_rotor.dylib
+    runs-on: ${{ matrix.os }}
+    steps:
+      - uses: actions/checkout@v4
+      - uses: dtolnay/rust-toolchain@stable
+        with:
+          # macOS: one universal dylib for Intel and Apple silicon (FMI 2.0 has one darwin64).
+          targets: ${{ matrix.os == 'macos-latest' && 'x86_64-apple-darwin,aarch64-apple-darwin' || '' }}
+      - uses: actions/setup-python@v5
+        with:
+          python-version: "3.11"
+      - name: Build the release cdylib
+        if: matrix.os != 'macos-latest'
+        shell: bash
+        run: |
+          cargo build --release --lib
+          mkdir -p out && cp "target/release/${{ matrix.file }}" out/
+      - name: Build the universal release cdylib
+        if: matrix.os == 'macos-latest'
+        run: |
+          cargo build --release --lib --target x86_64-apple-darwin
+          cargo build --release --lib --target aarch64-apple-darwin
+          mkdir -p out
+          lipo -create -output "out/${{ matrix.file }}" \
+            "target/x86_64-apple-darwin/release/${{ matrix.file }}" \
+            "target/aarch64-apple-darwin/release/${{ matrix.file }}"
+      - uses: actions/upload-artifact@v4
+        with:
+          name: cdylib-${{ matrix.platform }}
+          path: out/${{ matrix.file }}
+          if-no-files-found: error
+
+  fmu:
+    needs: cdylib
+    runs-on: ubuntu-latest
+    steps:
+      - uses: actions/checkout@v4
+      - uses: dtolnay/rust-toolchain@stable
+      - uses: actions/download-artifact@v4
+        with:
+          pattern: cdylib-*
+          path: cdylibs
+      - name: Package the three binaries into one FMU
+        run: |
+          cargo run --release --quiet --bin package-fmu -- \
+            --lib cdylibs/cdylib-linux64/libhelical_gear_rotor.so \
+            --binary win64=cdylibs/cdylib-win64/helical_gear_rotor.dll \
+            --binary darwin64=cdylibs/cdylib-darwin64/libhelical_gear_rotor.dylib \
+            --out fmu/HelicalGearRotor.fmu
+          unzip -l fmu/HelicalGearRotor.fmu
+      - uses: actions/upload-artifact@v4
+        with:
+          name: HelicalGearRotor.fmu
+          path: fmu/HelicalGearRotor.fmu
+          if-no-files-found: error
+
+  fmpy:
+    needs: fmu
+    strategy:
+      fail-fast: false
+      matrix:
+        os: [ubuntu-latest, windows-latest, macos-latest]
+    runs-on: ${{ matrix.os }}
+    steps:
+      - uses: actions/checkout@v4
+      - uses: actions/setup-python@v5
+        with:
+          python-version: "3.11"
+      - uses: actions/download-artifact@v4
+        with:
+          name: HelicalGearRotor.fmu
+          path: fmu
+      - name: Install FMPy, NumPy and pytest (the versions pinned for the local tests)
+        shell: bash
+        run: |
+          grep -E '^(fmpy|pytest|numpy)==' fmu_scripts/requirements.txt > fmpy-requirements.txt
+          python -m pip install -r fmpy-requirements.txt
+      - name: FMPy tests against the merged FMU
+        shell: bash
+        env:
+          HGR_FMU: ${{ github.workspace }}/fmu/HelicalGearRotor.fmu
+        run: python -m pytest -q tests/python/test_fmu.py
