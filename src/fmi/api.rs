@@ -20,7 +20,7 @@ use super::error::{FmiError, FmiResult};
 use super::instance::Instance;
 use super::logging::Logger;
 use super::model::FmuModel;
-use super::state_machine::Fmi2Fn;
+use super::state_machine::{Fmi2Fn, FmiFunction};
 use super::types::*;
 use super::uri::resource_path;
 
@@ -136,8 +136,19 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
+    unsafe { set_debug_logging_as::<M, _>(Fmi2Fn::SetDebugLogging, c, logging_on, n, categories) }
+}
+
+/// [`set_debug_logging`] for the ABI function `f`.
+pub unsafe fn set_debug_logging_as<M: FmuModel, F: FmiFunction>(
+    f: F,
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::SetDebugLogging, |inst| {
+        instance_call::<M, _>(c, f, |inst| {
             let ptrs = slice(categories, n, "categories")?;
             let mut names = Vec::with_capacity(n);
             for (i, &p) in ptrs.iter().enumerate() {
@@ -157,7 +168,7 @@ pub unsafe fn setup_experiment<M: FmuModel>(
     stop_time: fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::SetupExperiment, |inst| {
+        instance_call::<M, _>(c, Fmi2Fn::SetupExperiment, |inst| {
             inst.setup_experiment(
                 (tolerance_defined != fmi2False).then_some(tolerance),
                 start_time,
@@ -169,7 +180,7 @@ pub unsafe fn setup_experiment<M: FmuModel>(
 
 pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::EnterInitializationMode, |i| {
+        instance_call::<M, _>(c, Fmi2Fn::EnterInitializationMode, |i| {
             i.enter_initialization_mode()
         })
     }
@@ -177,18 +188,18 @@ pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2St
 
 pub unsafe fn exit_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::ExitInitializationMode, |i| {
+        instance_call::<M, _>(c, Fmi2Fn::ExitInitializationMode, |i| {
             i.exit_initialization_mode()
         })
     }
 }
 
 pub unsafe fn terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    unsafe { instance_call::<M>(c, Fmi2Fn::Terminate, |i| i.terminate()) }
+    unsafe { instance_call::<M, _>(c, Fmi2Fn::Terminate, |i| i.terminate()) }
 }
 
 pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    unsafe { instance_call::<M>(c, Fmi2Fn::Reset, |i| i.reset()) }
+    unsafe { instance_call::<M, _>(c, Fmi2Fn::Reset, |i| i.reset()) }
 }
 
 macro_rules! getter {
@@ -200,7 +211,7 @@ macro_rules! getter {
             value: *mut $t,
         ) -> fmi2Status {
             unsafe {
-                instance_call::<M>(c, Fmi2Fn::$f, |inst| {
+                instance_call::<M, _>(c, Fmi2Fn::$f, |inst| {
                     let vr = slice(vr, nvr, "vr")?;
                     let value = slice_mut(value, nvr, "value")?;
                     inst.$method(vr, value)
@@ -223,7 +234,7 @@ macro_rules! setter {
             value: *const $t,
         ) -> fmi2Status {
             unsafe {
-                instance_call::<M>(c, Fmi2Fn::$f, |inst| {
+                instance_call::<M, _>(c, Fmi2Fn::$f, |inst| {
                     let vr = slice(vr, nvr, "vr")?;
                     let value = slice(value, nvr, "value")?;
                     inst.$method(vr, value)
@@ -243,7 +254,7 @@ pub unsafe fn set_string<M: FmuModel>(
     value: *const fmi2String,
 ) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::SetString, |inst| {
+        instance_call::<M, _>(c, Fmi2Fn::SetString, |inst| {
             let vr = slice(vr, nvr, "vr")?;
             let ptrs = slice(value, nvr, "value")?;
             let mut strs = Vec::with_capacity(nvr);
@@ -256,8 +267,17 @@ pub unsafe fn set_string<M: FmuModel>(
 }
 
 pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe { get_fmu_state_as::<M, _>(Fmi2Fn::GetFMUstate, c, state) }
+}
+
+/// [`get_fmu_state`] for the ABI function `f`.
+pub unsafe fn get_fmu_state_as<M: FmuModel, F: FmiFunction>(
+    f: F,
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::GetFMUstate, |inst| {
+        instance_call::<M, _>(c, f, |inst| {
             let state = out(state, "FMUstate")?;
             let snapshot = inst.snapshot();
             if state.is_null() {
@@ -272,19 +292,33 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
 }
 
 pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        instance_call::<M>(c, Fmi2Fn::SetFMUstate, |inst| {
-            inst.restore(boundary::state(state)?)
-        })
-    }
+    unsafe { set_fmu_state_as::<M, _>(Fmi2Fn::SetFMUstate, c, state) }
+}
+
+/// [`set_fmu_state`] for the ABI function `f`.
+pub unsafe fn set_fmu_state_as<M: FmuModel, F: FmiFunction>(
+    f: F,
+    c: fmi2Component,
+    state: fmi2FMUstate,
+) -> fmi2Status {
+    unsafe { instance_call::<M, _>(c, f, |inst| inst.restore(boundary::state(state)?)) }
 }
 
 pub unsafe fn free_fmu_state<M: FmuModel>(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    unsafe { free_fmu_state_as::<M, _>(Fmi2Fn::FreeFMUstate, c, state) }
+}
+
+/// [`free_fmu_state`] for the ABI function `f`.
+pub unsafe fn free_fmu_state_as<M: FmuModel, F: FmiFunction>(
+    f: F,
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::FreeFMUstate, |_| {
+        instance_call::<M, _>(c, f, |_| {
             // NULL-safe: a NULL pointer or a NULL state is a no-op.
             let Some(state) = state.as_mut() else {
                 return OK;
@@ -304,8 +338,18 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
+    unsafe { serialized_fmu_state_size_as::<M, _>(Fmi2Fn::SerializedFMUstateSize, c, state, size) }
+}
+
+/// [`serialized_fmu_state_size`] for the ABI function `f`.
+pub unsafe fn serialized_fmu_state_size_as<M: FmuModel, F: FmiFunction>(
+    f: F,
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::SerializedFMUstateSize, |_| {
+        instance_call::<M, _>(c, f, |_| {
             let snapshot = boundary::state(state)?;
             let size = out(size, "size")?;
             *size = snapshot.to_bytes().len();
@@ -320,8 +364,19 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
     buf: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
+    unsafe { serialize_fmu_state_as::<M, _>(Fmi2Fn::SerializeFMUstate, c, state, buf, size) }
+}
+
+/// [`serialize_fmu_state`] for the ABI function `f`.
+pub unsafe fn serialize_fmu_state_as<M: FmuModel, F: FmiFunction>(
+    f: F,
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    buf: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::SerializeFMUstate, |_| {
+        instance_call::<M, _>(c, f, |_| {
             let bytes = boundary::state(state)?.to_bytes();
             if size != bytes.len() {
                 return Err(FmiError::error(format!(
@@ -342,8 +397,19 @@ pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    unsafe { de_serialize_fmu_state_as::<M, _>(Fmi2Fn::DeSerializeFMUstate, c, buf, size, state) }
+}
+
+/// [`de_serialize_fmu_state`] for the ABI function `f`.
+pub unsafe fn de_serialize_fmu_state_as<M: FmuModel, F: FmiFunction>(
+    f: F,
+    c: fmi2Component,
+    buf: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::DeSerializeFMUstate, |_| {
+        instance_call::<M, _>(c, f, |_| {
             let bytes = slice(buf as *const u8, size, "serializedState")?;
             let state = out(state, "FMUstate")?;
             let snapshot = super::snapshot::Snapshot::from_bytes(bytes, M::INFO).map_err(|e| {
@@ -361,7 +427,7 @@ pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
 
 pub unsafe fn get_directional_derivative<M: FmuModel>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::GetDirectionalDerivative, |_| {
+        instance_call::<M, _>(c, Fmi2Fn::GetDirectionalDerivative, |_| {
             Err(FmiError::error(
                 "not provided by this FMU (providesDirectionalDerivative=\"false\")",
             ))
@@ -377,7 +443,7 @@ pub unsafe fn set_real_input_derivatives<M: FmuModel>(
     value: *const fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::SetRealInputDerivatives, |inst| {
+        instance_call::<M, _>(c, Fmi2Fn::SetRealInputDerivatives, |inst| {
             let vr = slice(vr, nvr, "vr")?;
             let order = slice(order, nvr, "order")?;
             let value = slice(value, nvr, "value")?;
@@ -394,7 +460,7 @@ pub unsafe fn get_real_output_derivatives<M: FmuModel>(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::GetRealOutputDerivatives, |inst| {
+        instance_call::<M, _>(c, Fmi2Fn::GetRealOutputDerivatives, |inst| {
             let vr = slice(vr, nvr, "vr")?;
             let order = slice(order, nvr, "order")?;
             let value = slice_mut(value, nvr, "value")?;
@@ -410,7 +476,7 @@ pub unsafe fn do_step<M: FmuModel>(
     _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::DoStep, |inst| {
+        instance_call::<M, _>(c, Fmi2Fn::DoStep, |inst| {
             inst.do_step(current_communication_point, communication_step_size)
         })
     }
@@ -418,7 +484,7 @@ pub unsafe fn do_step<M: FmuModel>(
 
 pub unsafe fn cancel_step<M: FmuModel>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::CancelStep, |_| {
+        instance_call::<M, _>(c, Fmi2Fn::CancelStep, |_| {
             Err(FmiError::error(
                 "this FMU computes steps synchronously (canRunAsynchronuously=\"false\"): nothing to cancel",
             ))
@@ -452,7 +518,7 @@ pub unsafe fn get_status<M: FmuModel>(
     value: *mut fmi2Status,
 ) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::GetStatus, |_| {
+        instance_call::<M, _>(c, Fmi2Fn::GetStatus, |_| {
             out(value, "value")?;
             Err(not_available(kind, "an fmi2Status"))
         })
@@ -465,7 +531,7 @@ pub unsafe fn get_real_status<M: FmuModel>(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::GetRealStatus, |inst| {
+        instance_call::<M, _>(c, Fmi2Fn::GetRealStatus, |inst| {
             let value = out(value, "value")?;
             if kind == fmi2LastSuccessfulTime {
                 *value = inst.last_successful_time();
@@ -482,7 +548,7 @@ pub unsafe fn get_integer_status<M: FmuModel>(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::GetIntegerStatus, |_| {
+        instance_call::<M, _>(c, Fmi2Fn::GetIntegerStatus, |_| {
             out(value, "value")?;
             Err(not_available(kind, "an Integer"))
         })
@@ -495,7 +561,7 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::GetBooleanStatus, |inst| {
+        instance_call::<M, _>(c, Fmi2Fn::GetBooleanStatus, |inst| {
             let value = out(value, "value")?;
             if kind == fmi2Terminated && inst.last_step_failed() {
                 // The failed step was rolled back: the master may restore a state and retry.
@@ -513,7 +579,7 @@ pub unsafe fn get_string_status<M: FmuModel>(
     value: *mut fmi2String,
 ) -> fmi2Status {
     unsafe {
-        instance_call::<M>(c, Fmi2Fn::GetStringStatus, |_| {
+        instance_call::<M, _>(c, Fmi2Fn::GetStringStatus, |_| {
             out(value, "value")?;
             Err(not_available(kind, "a String"))
         })

@@ -8,7 +8,7 @@ use super::error::{FmiError, FmiResult};
 use super::instance::Instance;
 use super::model::FmuModel;
 use super::snapshot::Snapshot;
-use super::state_machine::{Fmi2Fn, Mode};
+use super::state_machine::{Fmi2Fn, FmiFunction, Mode};
 use super::types::{fmi2Component, fmi2FMUstate, fmi2Status, fmi2String};
 use std::any::Any;
 use std::ffi::{CStr, c_void};
@@ -70,8 +70,17 @@ pub fn new_instance<M: FmuModel>(instance: Instance<M>) -> fmi2Component {
 /// `c` must be NULL or a pointer from fmi2Instantiate of this library, not used afterwards.
 pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
     // SAFETY: forwarded.
+    unsafe { free_instance_as::<M>(c, Fmi2Fn::FreeInstance.name()) }
+}
+
+/// [`free_instance`], logged as the ABI's function `name`.
+///
+/// # Safety
+/// As for [`free_instance`].
+pub unsafe fn free_instance_as<M: FmuModel>(c: fmi2Component, name: &str) {
+    // SAFETY: forwarded.
     if let Some(inst) = unsafe { Handle::<Instance<M>>::from_raw(c, INSTANCE_MAGIC) } {
-        inst.log_call(Fmi2Fn::FreeInstance);
+        inst.log_call(name);
         // SAFETY: checked live above.
         unsafe { Handle::<Instance<M>>::free(c, INSTANCE_MAGIC) };
     }
@@ -124,14 +133,17 @@ pub fn guard<R>(fallback: R, body: impl FnOnce() -> R) -> R {
 }
 
 /// Runs the body of an instance function: instance check, state check ("illegal call
-/// sequence"), panic boundary, error mapping and logging.
+/// sequence"), panic boundary, error mapping and logging. `f` is the function in its ABI's
+/// state table (FMI 2.0 [`Fmi2Fn`], FMI 3.0 `fmi3::state_machine::Fmi3Fn`), which also says
+/// what state a failure enters.
 ///
 /// # Safety
-/// `c` must be NULL or a pointer returned by fmi2Instantiate of this library and not yet
-/// freed, not used concurrently by another thread (the master's FMI obligation).
-pub unsafe fn instance_call<M: FmuModel>(
+/// `c` must be NULL or a pointer returned by fmi2Instantiate (or
+/// fmi3InstantiateCoSimulation) of this library and not yet freed, not used concurrently
+/// by another thread (the master's FMI obligation).
+pub unsafe fn instance_call<M: FmuModel, F: FmiFunction>(
     c: fmi2Component,
-    f: Fmi2Fn,
+    f: F,
     body: impl FnOnce(&mut Instance<M>) -> FmiResult,
 ) -> fmi2Status {
     // SAFETY: forwarded from the caller.
@@ -139,7 +151,7 @@ pub unsafe fn instance_call<M: FmuModel>(
         return fmi2Status::fmi2Error;
     };
     guard(fmi2Status::fmi2Error, || {
-        inst.log_call(f);
+        inst.log_call(f.name());
         if !f.is_allowed_in(inst.mode()) {
             inst.log(
                 fmi2Status::fmi2Error,
@@ -150,24 +162,30 @@ pub unsafe fn instance_call<M: FmuModel>(
                     f.allowed_names()
                 ),
             );
+            if let Some(mode) = f.state_after_failure(fmi2Status::fmi2Error, None) {
+                inst.set_mode(mode);
+            }
             return fmi2Status::fmi2Error;
         }
         match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
             Ok(Ok(status)) => status,
             Ok(Err(e)) => {
                 inst.log(e.status, &format!("{}: {}", f.name(), e.message));
-                if let Some(mode) = e.enter {
+                if let Some(mode) = f.state_after_failure(e.status, e.enter) {
                     inst.set_mode(mode);
                 }
                 e.status
             }
             Err(payload) => {
-                inst.set_mode(Mode::Error);
+                let mode = f
+                    .state_after_failure(fmi2Status::fmi2Error, Some(Mode::Error))
+                    .unwrap_or(Mode::Error);
+                inst.set_mode(mode);
                 inst.log(
                     fmi2Status::fmi2Error,
                     &format!(
-                        "{}: internal error (panic: {}); the instance is in the error state, \
-                         call fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance",
+                        "{}: internal error (panic: {}); the instance is in the state {mode:?}, \
+                         call Reset, SetFMUState or FreeInstance",
                         f.name(),
                         panic_message(payload.as_ref())
                     ),

@@ -1,9 +1,11 @@
-//! The master's logger, wrapped: always called with a `"%s"` format and the message as
-//! the single vararg, so no user text is ever interpreted as a format string.
+//! The master's logger, wrapped, with the FMU's log categories. FMI 2.0's variadic logger
+//! is always called with a `"%s"` format and the message as the single vararg, so no user
+//! text is ever interpreted as a format string; FMI 3.0's `fmi3LogMessageCallback` is a
+//! [`LogSink`] of `crate::fmi3`.
 
-use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2LoggerFn, fmi2Status};
 use super::variables::ModelInfo;
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
 
 /// Log categories this layer writes to; each must be declared in `<LogCategories>`
 /// (checked by a unit test).
@@ -40,20 +42,49 @@ pub fn c_string(s: &str) -> CString {
     CString::new(s.replace('\0', "\u{fffd}")).unwrap_or_default()
 }
 
-pub struct Logger {
-    callback: fmi2CallbackLogger,
+/// Where an enabled message goes: the master's callback of one ABI.
+pub trait LogSink: Send {
+    fn write(&self, status: fmi2Status, category: &CStr, message: &CStr);
+}
+
+/// The FMI 2.0 logger of `fmi2CallbackFunctions`.
+struct Fmi2Sink {
+    callback: fmi2LoggerFn,
     env: fmi2ComponentEnvironment,
     instance_name: CString,
-    /// The FMU's `LogCategories` (`ModelInfo::log_categories`).
-    categories: &'static [&'static str],
-    /// One flag per entry of `categories`.
-    enabled: Vec<bool>,
 }
 
 // SAFETY: the environment pointer is the master's opaque cookie, handed back to its own
 // logger; FMI allows calling an instance from any thread as long as calls are not
 // concurrent, which is the master's obligation.
-unsafe impl Send for Logger {}
+unsafe impl Send for Fmi2Sink {}
+
+impl LogSink for Fmi2Sink {
+    fn write(&self, status: fmi2Status, category: &CStr, message: &CStr) {
+        // SAFETY: the logger is the master's function; every pointer passed lives until
+        // the call returns. The format is the constant "%s" and the single vararg is a
+        // NUL-terminated string.
+        unsafe {
+            (self.callback)(
+                self.env,
+                self.instance_name.as_ptr(),
+                status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+pub struct Logger {
+    /// `None`: the master gave no logger (FMI 3.0 allows it); nothing is written.
+    sink: Option<Box<dyn LogSink>>,
+    /// The FMU's `LogCategories` (`ModelInfo::log_categories`).
+    categories: &'static [&'static str],
+    /// One flag per entry of `categories`.
+    enabled: Vec<bool>,
+}
 
 impl Logger {
     /// Status messages (warning, discard, error, fatal) are on from the start, so a failed
@@ -66,14 +97,28 @@ impl Logger {
         logging_on: bool,
         categories: &'static [&'static str],
     ) -> Self {
+        let sink = callback.map(|callback| {
+            Box::new(Fmi2Sink {
+                callback,
+                env,
+                instance_name: c_string(instance_name),
+            }) as Box<dyn LogSink>
+        });
+        Self::with_sink(sink, logging_on, categories)
+    }
+
+    /// A logger writing to `sink`, with the category policy of [`Logger::new`].
+    pub fn with_sink(
+        sink: Option<Box<dyn LogSink>>,
+        logging_on: bool,
+        categories: &'static [&'static str],
+    ) -> Self {
         let enabled = categories
             .iter()
             .map(|c| logging_on || [LOG_WARNING, LOG_DISCARD, LOG_ERROR, LOG_FATAL].contains(c))
             .collect();
         Self {
-            callback,
-            env,
-            instance_name: c_string(instance_name),
+            sink,
             categories,
             enabled,
         }
@@ -115,22 +160,8 @@ impl Logger {
         if !self.is_enabled(category) {
             return;
         }
-        let Some(cb) = self.callback else { return };
-        let category = c_string(category);
-        let message = c_string(message);
-        // SAFETY: the logger was checked non-null at instantiation and is the master's
-        // function; every pointer passed lives until the call returns. The format is the
-        // constant "%s" and the single vararg is a NUL-terminated string.
-        unsafe {
-            cb(
-                self.env,
-                self.instance_name.as_ptr(),
-                status,
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr(),
-            );
-        }
+        let Some(sink) = &self.sink else { return };
+        sink.write(status, &c_string(category), &c_string(message));
     }
 }
 

@@ -1,6 +1,9 @@
 //! The FMI 2.0 Co-Simulation state machine (standard §4.2.4): the states an instance can
 //! be in and, in one table, the states in which each function may be called. A call in
-//! any other state returns fmi2Error and logs "illegal call sequence".
+//! any other state returns fmi2Error and logs "illegal call sequence". The FMI 3.0 table
+//! (`crate::fmi3::state_machine`) uses the same [`Mode`]s through [`FmiFunction`].
+
+use super::types::fmi2Status;
 
 /// Instance states (bit flags, so a function's allowed states are one mask).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -31,7 +34,34 @@ impl Mode {
     }
 }
 
-const ALL_MODES: [Mode; 9] = [
+/// One function of an ABI's state table: what the boundary needs to check a call, log it,
+/// and put the instance in the state the standard prescribes after a failure.
+pub trait FmiFunction: Copy {
+    /// The C name, for log lines.
+    fn name(self) -> &'static str;
+    /// The mask of [`Mode`] bits in which the call is allowed.
+    fn allowed(self) -> u16;
+    /// The state the instance enters when the call fails with `status` (error or worse;
+    /// discard for a failed step), given the state the failure itself asks for
+    /// (`FmiError::enter`, or [`Mode::Error`] after a panic); `None`: stay.
+    fn state_after_failure(self, status: fmi2Status, requested: Option<Mode>) -> Option<Mode>;
+
+    fn is_allowed_in(self, mode: Mode) -> bool {
+        self.allowed() & mode.bit() != 0
+    }
+    /// Names of the states the call is allowed in, for the "illegal call sequence" message.
+    fn allowed_names(self) -> String {
+        let mask = self.allowed();
+        let names: Vec<String> = ALL_MODES
+            .iter()
+            .filter(|m| mask & m.bit() != 0)
+            .map(|m| format!("{m:?}"))
+            .collect();
+        names.join(", ")
+    }
+}
+
+pub(crate) const ALL_MODES: [Mode; 9] = [
     Mode::Instantiated,
     Mode::InitializationMode,
     Mode::StepComplete,
@@ -45,15 +75,15 @@ const ALL_MODES: [Mode; 9] = [
 
 use Mode::*;
 
-const INST: u16 = Instantiated.bit();
-const INIT: u16 = InitializationMode.bit();
-const COMPLETE: u16 = StepComplete.bit();
-const IN_PROGRESS: u16 = StepInProgress.bit();
-const FAILED: u16 = StepFailed.bit();
-const CANCELED: u16 = StepCanceled.bit();
-const TERMINATED: u16 = Terminated.bit();
-const ERROR: u16 = Error.bit();
-const FATAL: u16 = Fatal.bit();
+pub const INST: u16 = Instantiated.bit();
+pub const INIT: u16 = InitializationMode.bit();
+pub const COMPLETE: u16 = StepComplete.bit();
+pub const IN_PROGRESS: u16 = StepInProgress.bit();
+pub const FAILED: u16 = StepFailed.bit();
+pub const CANCELED: u16 = StepCanceled.bit();
+pub const TERMINATED: u16 = Terminated.bit();
+pub const ERROR: u16 = Error.bit();
+pub const FATAL: u16 = Fatal.bit();
 
 /// States in which a model exists or may be queried: every state after instantiation.
 const LIVE: u16 = INST | INIT | COMPLETE | IN_PROGRESS | FAILED | CANCELED | TERMINATED;
@@ -98,9 +128,9 @@ pub enum Fmi2Fn {
     GetStringStatus,
 }
 
-impl Fmi2Fn {
-    /// The one state table.
-    pub const fn allowed(self) -> u16 {
+impl FmiFunction for Fmi2Fn {
+    /// The one FMI 2.0 state table.
+    fn allowed(self) -> u16 {
         use Fmi2Fn::*;
         match self {
             SetDebugLogging => LIVE | ERROR,
@@ -125,12 +155,13 @@ impl Fmi2Fn {
         }
     }
 
-    pub fn is_allowed_in(self, mode: Mode) -> bool {
-        self.allowed() & mode.bit() != 0
+    /// FMI 2.0: a failure enters the state it asks for (the error state after a panic or
+    /// a lost model state, StepFailed after a discarded step); otherwise nothing changes.
+    fn state_after_failure(self, _status: fmi2Status, requested: Option<Mode>) -> Option<Mode> {
+        requested
     }
 
-    /// The C name, for log lines.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         use Fmi2Fn::*;
         match self {
             SetDebugLogging => "fmi2SetDebugLogging",
@@ -165,17 +196,6 @@ impl Fmi2Fn {
             GetBooleanStatus => "fmi2GetBooleanStatus",
             GetStringStatus => "fmi2GetStringStatus",
         }
-    }
-
-    /// Names of the states a mask allows, for the "illegal call sequence" message.
-    pub fn allowed_names(self) -> String {
-        let mask = self.allowed();
-        let names: Vec<String> = ALL_MODES
-            .iter()
-            .filter(|m| mask & m.bit() != 0)
-            .map(|m| format!("{m:?}"))
-            .collect();
-        names.join(", ")
     }
 }
 

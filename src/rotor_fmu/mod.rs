@@ -113,9 +113,12 @@ pub struct RotorFmu {
     damping: Option<[f64; MODAL_COUNT]>,
 }
 
-// The rotor's 34 `fmi2*` C symbols of this package's cdylib.
+// The rotor's 34 `fmi2*` and 75 `fmi3*` C symbols of this package's cdylib: one library
+// behind HelicalGearRotor.fmu (2.0) and HelicalGearRotor-fmi3.fmu (3.0).
 #[cfg(feature = "rotor-exports")]
 crate::export_fmi2!(RotorFmu);
+#[cfg(feature = "rotor-exports")]
+crate::export_fmi3!(RotorFmu);
 
 impl FmuModel for RotorFmu {
     const INFO: &'static ModelInfo = &MODEL_INFO;

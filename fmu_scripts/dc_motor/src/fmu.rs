@@ -19,8 +19,9 @@ pub struct DcMotorFmu {
     speed_input: bool,
 }
 
-// The motor's 34 `fmi2*` C symbols.
+// The motor's 34 `fmi2*` and 75 `fmi3*` C symbols (DcMotorPI.fmu and DcMotorPI-fmi3.fmu).
 helical_gear_rotor::export_fmi2!(DcMotorFmu);
+helical_gear_rotor::export_fmi3!(DcMotorFmu);
 
 fn finite(p: &ParameterValues, vr: u32, name: &str) -> Result<f64, String> {
     let v = p.real(vr);

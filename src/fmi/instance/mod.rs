@@ -5,7 +5,7 @@
 use super::error::{FmiError, FmiResult};
 use super::logging::{LOG_CALLS, LOG_EVENTS, Logger};
 use super::model::{BuildEnv, FmuModel, Input, ParameterValues};
-use super::state_machine::{Fmi2Fn, Mode};
+use super::state_machine::Mode;
 use super::types::fmi2Status;
 use super::variables::{Causality, ModelInfo, VarType, VariableInfo};
 use std::ffi::CString;
@@ -137,9 +137,10 @@ impl<M: FmuModel> Instance<M> {
     fn event(&self, message: &str) {
         self.logger.log_in(fmi2Status::fmi2OK, LOG_EVENTS, message);
     }
-    pub fn log_call(&self, f: Fmi2Fn) {
+    /// Logs the call of the C function `name` (category logCalls).
+    pub fn log_call(&self, name: &str) {
         if self.logger.is_enabled(LOG_CALLS) {
-            self.logger.log_in(fmi2Status::fmi2OK, LOG_CALLS, f.name());
+            self.logger.log_in(fmi2Status::fmi2OK, LOG_CALLS, name);
         }
     }
 

@@ -140,7 +140,7 @@ impl<M: FmuModel> Instance<M> {
                     enter: Some(Mode::StepFailed),
                     ..FmiError::discard(format!(
                         "step from t = {t0:e} by {h:e} failed at t = {:e}: {}; the state was rolled back to t = {t0:e} \
-                         (fmi2LastSuccessfulTime); restore a saved FMU state to retry",
+                         (the last successful time); restore a saved FMU state or retry the step",
                         failure.time, failure.message
                     ))
                 })
