@@ -380,7 +380,7 @@ pub unsafe fn serialize_fmu_state_as<M: FmuModel, F: FmiFunction>(
             let bytes = boundary::state(state)?.to_bytes();
             if size != bytes.len() {
                 return Err(FmiError::error(format!(
-                    "size = {size} but the serialized FMU state has {} bytes (fmi2SerializedFMUstateSize)",
+                    "size = {size} but the serialized FMU state has {} bytes (SerializedFMUStateSize)",
                     bytes.len()
                 )));
             }

@@ -97,7 +97,7 @@ pub fn new_state(snapshot: Snapshot) -> fmi2FMUstate {
 /// `p` must be NULL or a pointer from [`new_state`] not yet freed.
 pub unsafe fn state<'a>(p: fmi2FMUstate) -> Result<&'a mut Snapshot, FmiError> {
     if p.is_null() {
-        return Err(FmiError::error("argument FMUstate must not be NULL"));
+        return Err(FmiError::error("argument FMUState must not be NULL"));
     }
     // SAFETY: forwarded.
     unsafe { Handle::<Snapshot>::from_raw(p, STATE_MAGIC) }
@@ -156,9 +156,9 @@ pub unsafe fn instance_call<M: FmuModel, F: FmiFunction>(
             inst.log(
                 fmi2Status::fmi2Error,
                 &format!(
-                    "{}: illegal call sequence: not allowed in state {:?} (allowed in: {})",
+                    "{}: illegal call sequence: not allowed in state {} (allowed in: {})",
                     f.name(),
-                    inst.mode(),
+                    f.state_name(inst.mode()),
                     f.allowed_names()
                 ),
             );
@@ -184,10 +184,11 @@ pub unsafe fn instance_call<M: FmuModel, F: FmiFunction>(
                 inst.log(
                     fmi2Status::fmi2Error,
                     &format!(
-                        "{}: internal error (panic: {}); the instance is in the state {mode:?}, \
+                        "{}: internal error (panic: {}); the instance is in the state {}, \
                          call Reset, SetFMUState or FreeInstance",
                         f.name(),
-                        panic_message(payload.as_ref())
+                        panic_message(payload.as_ref()),
+                        f.state_name(mode)
                     ),
                 );
                 fmi2Status::fmi2Error

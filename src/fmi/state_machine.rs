@@ -49,13 +49,17 @@ pub trait FmiFunction: Copy {
     fn is_allowed_in(self, mode: Mode) -> bool {
         self.allowed() & mode.bit() != 0
     }
+    /// The standard's name of a state, for messages.
+    fn state_name(self, mode: Mode) -> String {
+        format!("{mode:?}")
+    }
     /// Names of the states the call is allowed in, for the "illegal call sequence" message.
     fn allowed_names(self) -> String {
         let mask = self.allowed();
         let names: Vec<String> = ALL_MODES
             .iter()
             .filter(|m| mask & m.bit() != 0)
-            .map(|m| format!("{m:?}"))
+            .map(|&m| self.state_name(m))
             .collect();
         names.join(", ")
     }

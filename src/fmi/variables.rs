@@ -13,6 +13,19 @@ pub enum VarType {
     String,
 }
 
+impl VarType {
+    /// The type's name in FMI 2.0 and, where it differs, in FMI 3.0, for messages of the
+    /// layer both ABIs share.
+    pub fn label(self) -> &'static str {
+        match self {
+            VarType::Real => "Real (Float64)",
+            VarType::Integer => "Integer (Int32)",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+        }
+    }
+}
+
 /// FMI 2.0 `causality`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {

@@ -9,7 +9,7 @@
 //! Unlike FMI 2.0, every call that returns fmi3Error leaves the instance in Terminated
 //! (§2.3.1, super state FMU State Settable), where fmi3Get*, the FMU-state functions,
 //! fmi3Reset and fmi3FreeInstance remain allowed; a discarded step leaves it where it
-//! was (§2.2.3: "the FMU is in the same state as before the call").
+//! was (§2.2.4: "the FMU is in the same state as before the call").
 
 use crate::fmi::state_machine::{COMPLETE, FmiFunction, INIT, INST, Mode, TERMINATED};
 use crate::fmi::types::fmi2Status;
@@ -72,6 +72,14 @@ impl FmiFunction for Fmi3Fn {
             fmi2Status::fmi2Fatal => Some(Mode::Fatal),
             fmi2Status::fmi2Error | fmi2Status::fmi2Pending => Some(Mode::Terminated),
             _ => None,
+        }
+    }
+
+    /// Step Mode is the layer's StepComplete.
+    fn state_name(self, mode: Mode) -> String {
+        match mode {
+            Mode::StepComplete => "StepMode".to_owned(),
+            m => format!("{m:?}"),
         }
     }
 

@@ -259,7 +259,7 @@ impl FmuModel for RotorFmu {
         if steps > MAX_INTERNAL_STEPS_PER_DOSTEP {
             return Err(format!(
                 "it needs {steps:e} internal steps of {dt:e} s (solver.dt {:e} s at this \
-                 speed), more than the limit {MAX_INTERNAL_STEPS_PER_DOSTEP:e} per fmi2DoStep; \
+                 speed), more than the limit {MAX_INTERNAL_STEPS_PER_DOSTEP:e} per DoStep; \
                  use shorter communication steps",
                 self.sim.dt()
             ));

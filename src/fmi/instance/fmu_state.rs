@@ -48,7 +48,8 @@ impl<M: FmuModel> Instance<M> {
                 )));
             }
         };
-        if mode != Mode::Instantiated && mode != Mode::InitializationMode && s.model.is_none() {
+        // FMI 3.0 enters Terminated on any error, also before a model exists.
+        if matches!(mode, Mode::StepComplete) && s.model.is_none() {
             return Err(FmiError::error(format!(
                 "the FMU state claims state {mode:?} but holds no model state"
             )));

@@ -77,8 +77,10 @@ fn lookup(
     })?;
     if info.ty != ty {
         return Err(FmiError::error(format!(
-            "value reference {vr} ({}) is {:?}, not {ty:?}",
-            info.name, info.ty
+            "value reference {vr} ({}) is {}, not {}",
+            info.name,
+            info.ty.label(),
+            ty.label()
         )));
     }
     Ok(info)
@@ -204,9 +206,9 @@ impl<M: FmuModel> Instance<M> {
                 "stopTime {stop} must be >= startTime {start}"
             )));
         }
-        if tolerance.is_some_and(|t| !(t.is_finite() && t > 0.0)) {
+        if let Some(t) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
             return Err(FmiError::error(format!(
-                "tolerance {tolerance:?} must be finite and > 0"
+                "tolerance {t} must be finite and > 0"
             )));
         }
         self.start_time = start;
