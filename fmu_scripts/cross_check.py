@@ -8,8 +8,9 @@ from the repository root; builds the rotor FMU when missing ($HGR_FMU selects an
 Each model directory holds the FMU, the input (the paper case's 32 Hz torque ripple,
 126 N.m +- 12.6 N.m, at the other inputs' start values), the options, the reference made by
 FMPy from exactly that input file and those options, the variables to compare, a ReadMe.md
-and LICENSE.txt. Only FMI 2.0 is submitted: SUBMISSIONS takes a row per FMU, and the 3.0 FMU
-gets its row when it exists. The CSVs are written with Python's shortest round-trip floats,
+and LICENSE.txt. Both rotor FMUs are submitted, FMI 2.0 and FMI 3.0 (SUBMISSIONS), each under
+the cross-check repository's platform name linux64 (the 3.0 FMU's binary folder is the 3.0
+platform tuple x86_64-linux). The CSVs are written with Python's shortest round-trip floats,
 so a second run (the FMU is deterministic) writes the same bytes.
 """
 
@@ -26,7 +27,7 @@ import fmpy
 from fmpy import read_model_description, simulate_fmu
 from fmpy.util import read_csv
 
-from fmu_scripts.hgr.fmu import ROOT, rotor_fmu
+from fmu_scripts.hgr.fmu import ROOT, rotor_fmu, rotor_fmu3
 
 OUT = ROOT / "target/cross-check"
 TOOL = "HelicalGearRotor"
@@ -34,8 +35,8 @@ MODEL = "HelicalGearRotor"
 FMI_TYPE = "cs"
 PLATFORM = "linux64"
 
-# (FMI version, function returning the FMU's path); a 3.0 row joins when that FMU lands.
-SUBMISSIONS = [("2.0", rotor_fmu)]
+# (FMI version, function returning the FMU's path, the FMU's folder of the platform's binary).
+SUBMISSIONS = [("2.0", rotor_fmu, "linux64"), ("3.0", rotor_fmu3, "x86_64-linux")]
 
 START, STOP, STEP = 0.0, 0.05, 1e-4
 REL_TOL = 1e-4
@@ -106,7 +107,7 @@ def readme(fmi_version, md, fmu):
 | FMI type | Co-Simulation |
 | Platform | {PLATFORM} |
 | Exporting tool | {TOOL} {crate_version()} (Rust; the project's own FMI layer) |
-| GUID | {md.guid} |
+| {"instantiationToken" if fmi_version == "3.0" else "GUID"} | {md.instantiationToken if fmi_version == "3.0" else md.guid} |
 | SHA-256 of {MODEL}.fmu | {sha256(fmu)} |
 | License | {crate_license()} (LICENSE.txt) |
 
@@ -114,9 +115,9 @@ The model is a helical-gear pair on two 6-DOF Timoshenko shafts on four bearings
 the time-varying mesh stiffness and eccentric masses, integrated by a fixed-step Newmark
 scheme inside each communication step, in the paper's case: 126 N.m at 10,000 rpm,
 z1 = 17, z2 = 60. drive.mode is 0 (dynamometer): the master sets input_speed and
-input_torque and reads output_torque. fmi2ExitInitializationMode returns fmi2Warning in
-this case, with two logged validity warnings (the static centre-distance growth beyond
-the working depth, a static rotation beyond small angles), and the simulation goes on.
+input_torque and reads output_torque. ExitInitializationMode returns Warning in this case,
+with two logged validity warnings (the static centre-distance growth beyond the working
+depth, a static rotation beyond small angles), and the simulation goes on.
 
 ## Input
 
@@ -144,13 +145,13 @@ def license_text():
             "Version 2.0 (https://www.apache.org/licenses/LICENSE-2.0).\n")
 
 
-def write_submission(out, fmi_version, fmu):
+def write_submission(out, fmi_version, fmu, binary_folder):
     fmu = pathlib.Path(fmu)
     md = read_model_description(str(fmu))
     if md.fmiVersion != fmi_version:
         raise SystemExit(f"{fmu} is an FMI {md.fmiVersion} FMU, not {fmi_version}")
-    if f"binaries/{PLATFORM}/{md.coSimulation.modelIdentifier}.so" not in zipfile.ZipFile(fmu).namelist():
-        raise SystemExit(f"{fmu} has no {PLATFORM} binary")
+    if f"binaries/{binary_folder}/{md.coSimulation.modelIdentifier}.so" not in zipfile.ZipFile(fmu).namelist():
+        raise SystemExit(f"{fmu} has no {binary_folder} binary")
     d = model_dir(out, fmi_version)
     if d.exists():
         shutil.rmtree(d)
@@ -172,8 +173,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", default=str(OUT), help="the submission's root (default %(default)s)")
     args = ap.parse_args(argv)
-    for fmi_version, fmu in SUBMISSIONS:
-        print(write_submission(args.out, fmi_version, fmu()))
+    for fmi_version, fmu, binary_folder in SUBMISSIONS:
+        print(write_submission(args.out, fmi_version, fmu(), binary_folder))
 
 
 if __name__ == "__main__":

@@ -514,7 +514,7 @@ fn bad_value_requests_are_refused() {
                 let mut i = [0i32];
                 (a.fmi3GetInt32)(c, &VR_INPUT_TORQUE, 1, i.as_mut_ptr(), 1)
             }),
-            "is Real, not Integer",
+            "is Real (Float64), not Integer (Int32)",
         ),
         (
             "fmi3GetFloat32 of a Float64",
@@ -543,7 +543,7 @@ fn bad_value_requests_are_refused() {
                 let mut b = [0u8];
                 (a.fmi3GetBoolean)(c, &VR_INPUT_SPEED, 1, b.as_mut_ptr(), 1)
             }),
-            "is Real, not Boolean",
+            "is Real (Float64), not Boolean",
         ),
         (
             "NULL values",
@@ -731,7 +731,7 @@ fn bad_do_step_arguments_are_refused() {
             0.0,
             0,
             0.0,
-            "tolerance Some(-1.0) must be finite and > 0",
+            "tolerance -1 must be finite and > 0",
         ),
         (0, 0.0, f64::NAN, 0, 0.0, "startTime NaN is not finite"),
         (0, 0.0, 1.0, 1, 0.5, "stopTime 0.5 must be >= startTime 1"),
@@ -1086,13 +1086,8 @@ fn output_derivatives() {
 /// fmi3Error in Instantiated or Initialization Mode enters Terminated, where
 /// fmi3GetFMUState and fmi3SetFMUState are allowed): a state taken in a Terminated that
 /// has no model yet must be settable again.
-///
-/// Fails today: `Instance::restore` (src/fmi/instance/fmu_state.rs) refuses a snapshot
-/// whose mode is Terminated without a model state ("the FMU state claims state Terminated
-/// but holds no model state"), a combination FMI 2.0 could not produce (its Terminated
-/// always follows Step Mode) but FMI 3.0 does.
+/// (FMI 2.0 cannot produce that combination: its Terminated always follows Step Mode.)
 #[test]
-#[ignore = "FMU bug: fmi3SetFMUState refuses a state taken in Terminated before initialization"]
 fn a_state_taken_in_terminated_before_initialization_is_settable() {
     let a = api3();
     let f = new_fmu3();

@@ -53,12 +53,6 @@
 //! * Status messages are logged with loggingOn = false (the layer's policy, as the
 //!   Reference FMUs do; `tests/fmi3_abi.rs`).
 //!
-//! # Known deviation (an FMU bug, `KNOWN_BUG_TERMINATED_WITHOUT_MODEL`)
-//! fmi3SetFMUState of a state taken in a Terminated entered before initialization (no
-//! model yet) returns fmi3Error, where the standard requires the state to be settable;
-//! `tests/fmi3_abi.rs::a_state_taken_in_terminated_before_initialization_is_settable`
-//! (ignored) fails on it. The oracle expects that fmi3Error while the flag is true.
-//!
 //! `HGR_SEQUENCES` sets the number of sequences per test (default 4,000; two tests).
 
 #![cfg(feature = "fmi")]
@@ -68,9 +62,6 @@ mod support3;
 use proptest::prelude::*;
 use std::collections::HashMap;
 use support3::*;
-
-/// The FMU bug documented in the header: flip to `false` when it is fixed.
-const KNOWN_BUG_TERMINATED_WITHOUT_MODEL: bool = true;
 
 /// The Co-Simulation states of this FMU (§2.3, §4.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -827,13 +818,6 @@ fn run_sequence(calls: &[Call], stats: &Stats) -> Result<(), TestCaseError> {
                     let s = (a.fmi3SetFMUState)(f.c, states[*slot]);
                     match &taken[*slot] {
                         None => prop_assert_eq!(s, fmi3Error, "{}", ctx(s)),
-                        Some(t)
-                            if KNOWN_BUG_TERMINATED_WITHOUT_MODEL
-                                && t.st == Terminated
-                                && !t.has_model =>
-                        {
-                            prop_assert_eq!(s, fmi3Error, "the known deviation: {}", ctx(s));
-                        }
                         Some(t) => {
                             // fmi3Warning when the model is rebuilt for the state and
                             // reports its validity warnings.

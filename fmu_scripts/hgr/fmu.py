@@ -18,6 +18,9 @@ from fmpy.logging import addLoggerProxy
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 ROTOR_FMU = ROOT / "target/fmu/HelicalGearRotor.fmu"
 MOTOR_FMU = ROOT / "target/fmu/DcMotorPI.fmu"
+# The FMI 3.0 FMUs of the same libraries, written beside the 2.0 ones by the same scripts.
+ROTOR_FMU3 = ROOT / "target/fmu/HelicalGearRotor-fmi3.fmu"
+MOTOR_FMU3 = ROOT / "target/fmu/DcMotorPI-fmi3.fmu"
 STATUS = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")  # fmi2Status by value
 
 
@@ -43,6 +46,22 @@ def motor_fmu(build=False):
     if build or not MOTOR_FMU.exists():
         _build("build_motor_fmu.sh")
     return MOTOR_FMU
+
+
+def rotor_fmu3(build=False):
+    """Path of target/fmu/HelicalGearRotor-fmi3.fmu (FMI 3.0), built by
+    fmu_scripts/build_fmu.sh with the 2.0 one when it is missing or, with build=True,
+    brought up to date."""
+    if build or not ROTOR_FMU3.exists():
+        _build("build_fmu.sh")
+    return ROTOR_FMU3
+
+
+def motor_fmu3(build=False):
+    """Path of target/fmu/DcMotorPI-fmi3.fmu (FMI 3.0), as motor_fmu."""
+    if build or not MOTOR_FMU3.exists():
+        _build("build_motor_fmu.sh")
+    return MOTOR_FMU3
 
 
 # FMPy's native logger proxy (fmpy.logging) formats the FMU's printf-style messages and
