@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DcMotorPI" guid="{0235dfec-5b87-dfed-9cbd-040af41bb2bc}" description="Separately excited DC motor (armature circuit and rotor inertia) with a PI speed controller on the armature voltage, limited to +-U_max with anti-windup; RK4 with a substep of at most solver.dt" author="helical-gear-rotor project" version="0.1.0" generationTool="helical-gear-rotor (hand-written modelDescription)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="DcMotorPI" guid="{d1b3eed7-e3ba-ec79-3677-988ab6cacf8f}" description="Separately excited DC motor (armature circuit and rotor inertia) with a PI speed controller on the armature voltage, limited to +-U_max with anti-windup; RK4 with a substep of at most solver.dt" author="helical-gear-rotor project" version="0.1.0" generationTool="helical-gear-rotor (hand-written modelDescription)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DcMotorPI" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -44,6 +44,7 @@
     <!-- 17 --><ScalarVariable name="solver.dt" valueReference="211" description="Largest RK4 substep" causality="parameter" variability="fixed"><Real unit="s" min="0" start="1e-5"/></ScalarVariable>
     <!-- 18 --><ScalarVariable name="shaft_speed" valueReference="3" description="Speed of the driven shaft when motor.speed_input = 1 (the rotor FMU's drive.speed in its torque-driven mode, whose mechanical equation carries the motor's inertia); ignored with 0" causality="input" variability="continuous"><Real unit="rpm" start="0"/></ScalarVariable>
     <!-- 19 --><ScalarVariable name="motor.speed_input" valueReference="301" description="0: the motor integrates its speed with motor.J under load_torque; 1: the speed is the input shaft_speed and the torque output is the shaft torque (two-way coupling to a train that carries the motor's inertia)" causality="parameter" variability="fixed"><Integer start="0"/></ScalarVariable>
+    <!-- 20 --><ScalarVariable name="time" valueReference="0" description="Simulation time, the independent variable (the communication point the FMU is at)" causality="independent" variability="continuous"><Real unit="s"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

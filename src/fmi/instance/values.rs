@@ -16,6 +16,9 @@ impl<M: FmuModel> Instance<M> {
         if info.is_known() {
             return Ok(self.values.real(vr));
         }
+        if info.causality == Causality::Independent {
+            return Ok(self.time);
+        }
         if !crate::fmi::model::computed_by_model(info) {
             return Err(FmiError::error(format!(
                 "{} (vr {vr}) has causality {:?}, which this layer does not serve",
