@@ -29,6 +29,8 @@ pub mod dof;
 pub mod error;
 #[cfg(feature = "fmi")]
 pub mod fmi;
+#[cfg(feature = "fmi")]
+pub mod fmi3;
 pub mod gear;
 #[cfg(feature = "fmi")]
 pub mod rotor_fmu;
