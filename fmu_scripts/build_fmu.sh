@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Builds target/fmu/HelicalGearRotor.fmu: the release cdylib, then the Rust packager.
-# Extra arguments go to package-fmu (e.g. --resource path/to/paper_case.json, or
-# --binary win64=path/to/helical_gear_rotor.dll for a binary built on another machine).
+# Builds target/fmu/HelicalGearRotor.fmu (FMI 2.0) and target/fmu/HelicalGearRotor-fmi3.fmu
+# (FMI 3.0, the same cdylib): the release cdylib, then the Rust packager twice, the second
+# time with --fmi3. Extra arguments go to both package-fmu runs, an --out X.fmu becoming
+# X-fmi3.fmu for the second (e.g. --resource path/to/paper_case.json, or --binary
+# win64=path/to/helical_gear_rotor.dll for a binary built on another machine).
 # HGR_EXTRA_BINARIES="win64=a.dll darwin64=b.dylib" (space-separated PLATFORM=PATH, paths
 # without spaces) adds one --binary per word.
 set -euo pipefail
@@ -11,4 +13,13 @@ for b in ${HGR_EXTRA_BINARIES:-}; do
   extra+=(--binary "$b")
 done
 cargo build --release --lib
+# The 3.0 run takes the same arguments, except that --out X.fmu becomes X-fmi3.fmu.
+args3=()
+prev=""
+for a in "$@"; do
+  if [ "$prev" = "--out" ]; then a="${a%.fmu}-fmi3.fmu"; fi
+  args3+=("$a")
+  prev="$a"
+done
 cargo run --release --quiet --bin package-fmu -- --lib target/release/libhelical_gear_rotor.so "${extra[@]}" "$@"
+cargo run --release --quiet --bin package-fmu -- --fmi3 --lib target/release/libhelical_gear_rotor.so "${extra[@]}" "${args3[@]}"

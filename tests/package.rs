@@ -1,7 +1,10 @@
 //! The packager (`src/fmi/package.rs`) through the `package-fmu` binary, on dummy
 //! binaries: `--binary win64=… --binary darwin64=…` adds
 //! `binaries/<platform>/<modelIdentifier>.<ext>` byte for byte and leaves every other entry
-//! as the package without them has it; bad `--binary` arguments are refused with a message.
+//! as the package without them has it; bad `--binary` arguments are refused with a message;
+//! `--fmi3` writes the FMI 3.0 FMU: the converted modelDescription, the binaries under the
+//! 3.0 platform tuples (darwin64 under both x86_64-darwin and aarch64-darwin) and
+//! `terminalsAndIcons/terminalsAndIcons.xml`, the other entries as in the 2.0 FMU.
 
 #![cfg(feature = "fmi")]
 
@@ -192,4 +195,135 @@ fn bad_binary_arguments_are_refused() {
     let out = package(&["--binary".into()]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--binary needs a value"));
+}
+
+#[test]
+fn fmi3_package_has_the_converted_description_and_the_platform_tuples() {
+    let dir = TempDir::new("fmi3");
+    let so = dir.file("libhelical_gear_rotor.so", b"\x7fELF dummy linux64");
+    let dll = dir.file("helical_gear_rotor.dll", b"MZ dummy win64\0\xff");
+    let dylib = dir.file("libhelical_gear_rotor.dylib", b"\xca\xfe\xba\xbe universal");
+    let fmu2 = dir.0.join("two.fmu");
+    let fmu3 = dir.0.join("three.fmu");
+    let binaries = [
+        "--binary".into(),
+        format!("darwin64={}", arg(&dylib)),
+        "--binary".into(),
+        format!("win64={}", arg(&dll)),
+    ];
+    let out = package(
+        &[
+            &["--lib".into(), arg(&so), "--out".into(), arg(&fmu2)],
+            &binaries[..],
+        ]
+        .concat(),
+    );
+    assert!(out.status.success(), "{out:?}");
+    let out = package(
+        &[
+            &[
+                "--fmi3".into(),
+                "--lib".into(),
+                arg(&so),
+                "--out".into(),
+                arg(&fmu3),
+            ],
+            &binaries[..],
+        ]
+        .concat(),
+    );
+    assert!(out.status.success(), "{out:?}");
+    assert!(
+        String::from_utf8_lossy(&out.stdout)
+            .contains("(FMI 3.0; x86_64-linux, x86_64-windows, x86_64-darwin, aarch64-darwin;"),
+        "{out:?}"
+    );
+
+    let two = entries(&fmu2);
+    let three = entries(&fmu3);
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let xml2 = std::fs::read_to_string(root.join("modelDescription/modelDescription.xml")).unwrap();
+    let guid = helical_gear_rotor::rotor_fmu::variables::GUID;
+    let xml3 = helical_gear_rotor::fmi3::model_description::from_fmi2(&xml2, guid).unwrap();
+    assert_eq!(three["modelDescription.xml"], xml3.as_bytes());
+    assert!(xml3.contains(&format!("instantiationToken=\"{guid}\"")));
+    assert_eq!(
+        three["terminalsAndIcons/terminalsAndIcons.xml"],
+        std::fs::read(root.join("modelDescription/terminalsAndIcons.xml")).unwrap()
+    );
+    let mut expected: BTreeMap<String, Vec<u8>> = BTreeMap::new();
+    for (folder, ext, source) in [
+        ("x86_64-linux", "so", &so),
+        ("x86_64-windows", "dll", &dll),
+        ("x86_64-darwin", "dylib", &dylib),
+        ("aarch64-darwin", "dylib", &dylib),
+    ] {
+        expected.insert(
+            format!("binaries/{folder}/{ID}.{ext}"),
+            std::fs::read(source).unwrap(),
+        );
+    }
+    for (name, bytes) in &two {
+        if !name.starts_with("binaries/") && name != "modelDescription.xml" {
+            expected.insert(name.clone(), bytes.clone());
+        }
+    }
+    expected.insert("modelDescription.xml".into(), xml3.into_bytes());
+    expected.insert(
+        "terminalsAndIcons/terminalsAndIcons.xml".into(),
+        three["terminalsAndIcons/terminalsAndIcons.xml"].clone(),
+    );
+    assert!(expected.contains_key("resources/paper_case.json"));
+    assert!(expected.contains_key("documentation/index.html"));
+    assert_eq!(
+        three.keys().collect::<Vec<_>>(),
+        expected.keys().collect::<Vec<_>>()
+    );
+    assert_eq!(three, expected);
+    assert!(
+        !two.keys().any(|k| k.starts_with("terminalsAndIcons/")),
+        "the 2.0 FMU stays as it was"
+    );
+    assert_eq!(two["modelDescription.xml"], xml2.as_bytes());
+}
+
+#[test]
+fn fmi3_names_follow_the_2_0_ones() {
+    use helical_gear_rotor::fmi::package::{PLATFORMS, fmi3_default_out, platform_tuples};
+    assert_eq!(
+        fmi3_default_out(Path::new("target/fmu/HelicalGearRotor.fmu")),
+        Path::new("target/fmu/HelicalGearRotor-fmi3.fmu")
+    );
+    let tuples: Vec<_> = PLATFORMS
+        .iter()
+        .map(|(p, _)| (*p, platform_tuples(p)))
+        .collect();
+    assert_eq!(
+        tuples,
+        [
+            ("linux64", &["x86_64-linux"][..]),
+            ("linux32", &["x86-linux"][..]),
+            ("win64", &["x86_64-windows"][..]),
+            ("win32", &["x86-windows"][..]),
+            ("darwin64", &["x86_64-darwin", "aarch64-darwin"][..]),
+        ]
+    );
+    let dir = TempDir::new("fmi3_refuse");
+    let so = dir.file("libhelical_gear_rotor.so", b"linux64");
+    let out_path = dir.0.join("refused.fmu");
+    let out = package(&[
+        "--fmi3".into(),
+        "--lib".into(),
+        arg(&so),
+        "--out".into(),
+        arg(&out_path),
+        "--binary".into(),
+        format!("x86_64-windows={}", arg(&so)),
+    ]);
+    assert!(!out.status.success());
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("unknown platform \"x86_64-windows\""),
+        "--binary takes the 2.0 names: {out:?}"
+    );
+    assert!(!out_path.exists());
 }

@@ -1,6 +1,7 @@
-//! `package-fmu`: writes `target/fmu/<modelIdentifier>.fmu` from the built cdylib.
+//! `package-fmu`: writes `target/fmu/<modelIdentifier>.fmu` from the built cdylib (with
+//! `--fmi3` the FMI 3.0 FMU `target/fmu/<modelIdentifier>-fmi3.fmu`).
 //!
-//! Usage: `package-fmu [--lib PATH] [--out PATH] [--resource FILE]... [--binary PLATFORM=PATH]...`
+//! Usage: `package-fmu [--fmi3] [--lib PATH] [--out PATH] [--resource FILE]... [--binary PLATFORM=PATH]...`
 //! Contents: `modelDescription.xml`; `binaries/linux64/<modelIdentifier>.so` (the renamed
 //! `libhelical_gear_rotor.so`); `resources/` = every file of the repository's
 //! `resources/` directory if it exists, plus each `--resource FILE`; and

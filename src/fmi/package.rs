@@ -1,7 +1,7 @@
 //! The FMU packager shared by every FMU built on this layer (`package-fmu` of this
 //! package, `package-dc-motor` of `fmu_scripts/dc_motor`).
 //!
-//! Arguments: `[--lib PATH] [--out PATH] [--resource FILE]... [--binary PLATFORM=PATH]...`
+//! Arguments: `[--fmi3] [--lib PATH] [--out PATH] [--resource FILE]... [--binary PLATFORM=PATH]...`
 //! Contents: `modelDescription.xml`; `binaries/linux64/<modelIdentifier>.so` (the renamed
 //! cdylib of `--lib`); `binaries/<PLATFORM>/<modelIdentifier>.<ext>` for each `--binary`
 //! (prebuilt on another machine: [`PLATFORMS`] lists the names and extensions); `resources/`
@@ -10,6 +10,15 @@
 //! Refuses to package when the XML's guid is stale (the binary would reject the XML) or
 //! belongs to another build, and refuses a `--binary` of an unknown platform, a missing
 //! file, the wrong extension or a platform given twice.
+//!
+//! `--fmi3` writes the FMI 3.0 FMU instead (the same cdylib exports `fmi2*` and `fmi3*`),
+//! by default `<stem>-fmi3.fmu` beside the 2.0 default: `modelDescription.xml` translated
+//! from the 2.0 one ([`crate::fmi3::model_description::from_fmi2`], instantiationToken =
+//! the guid); the binaries under the FMI 3.0 platform tuples of [`PLATFORM_TUPLES`]
+//! (`--binary` keeps the 2.0 names; darwin64, a universal dylib, goes to both
+//! `x86_64-darwin` and `aarch64-darwin`); `terminalsAndIcons/terminalsAndIcons.xml` when
+//! the package has `modelDescription/terminalsAndIcons.xml`; resources and documentation as
+//! for 2.0.
 
 use super::docs;
 use super::guid;
@@ -39,6 +48,35 @@ pub const PLATFORMS: [(&str, &str); 5] = [
     ("win32", "dll"),
     ("darwin64", "dylib"),
 ];
+
+/// The FMI 3.0 platform tuples (`docs/2_5_fmu_distribution.adoc` of FMI 3.0.2) each FMI 2.0
+/// platform's binary goes to in a 3.0 FMU; darwin64 is the universal (x86_64 + arm64) dylib
+/// of `.github/workflows/platforms.yml`.
+pub const PLATFORM_TUPLES: [(&str, &[&str]); 5] = [
+    ("linux64", &["x86_64-linux"]),
+    ("linux32", &["x86-linux"]),
+    ("win64", &["x86_64-windows"]),
+    ("win32", &["x86-windows"]),
+    ("darwin64", &["x86_64-darwin", "aarch64-darwin"]),
+];
+
+/// The FMI 3.0 binary folders of the FMI 2.0 platform `platform` ([`PLATFORM_TUPLES`]).
+pub fn platform_tuples(platform: &str) -> &'static [&'static str] {
+    PLATFORM_TUPLES
+        .iter()
+        .find(|(p, _)| *p == platform)
+        .map_or(&[], |(_, t)| t)
+}
+
+/// `<stem>-fmi3.fmu` beside the 2.0 default `default_out` (`target/fmu/X.fmu` →
+/// `target/fmu/X-fmi3.fmu`).
+pub fn fmi3_default_out(default_out: &Path) -> PathBuf {
+    let stem = default_out
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    default_out.with_file_name(format!("{stem}-fmi3.fmu"))
+}
 
 /// Checks that `path` exists and has the extension of `platform`; returns the platform's
 /// `(folder, extension)`.
@@ -104,7 +142,8 @@ pub fn run(spec: &PackageSpec<'_>) {
     let root = spec.root;
     let mut lib: Option<PathBuf> = None;
     let mut extra: Vec<(&'static str, &'static str, PathBuf)> = Vec::new();
-    let mut out = spec.default_out.to_path_buf();
+    let mut out: Option<PathBuf> = None;
+    let mut fmi3 = false;
     let mut resources: Vec<(String, PathBuf)> = Vec::new();
     let res_dir = root.join("resources");
     let mut files = Vec::new();
@@ -132,7 +171,8 @@ pub fn run(spec: &PackageSpec<'_>) {
                 }
                 extra.push(b);
             }
-            "--out" => out = PathBuf::from(value()),
+            "--out" => out = Some(PathBuf::from(value())),
+            "--fmi3" => fmi3 = true,
             "--resource" => {
                 let p = PathBuf::from(value());
                 let name = p
@@ -157,6 +197,13 @@ pub fn run(spec: &PackageSpec<'_>) {
     };
     extra.sort_by_key(|(p, _, _)| PLATFORMS.iter().position(|(q, _)| q == p));
     binaries.extend(extra);
+    let out = out.unwrap_or_else(|| {
+        if fmi3 {
+            fmi3_default_out(spec.default_out)
+        } else {
+            spec.default_out.to_path_buf()
+        }
+    });
 
     let xml_path = root.join("modelDescription/modelDescription.xml");
     let xml = std::fs::read_to_string(&xml_path)
@@ -171,14 +218,41 @@ pub fn run(spec: &PackageSpec<'_>) {
     if computed != info.guid || info.xml_guid != info.guid {
         fail("the package-fmu binary was built from another modelDescription.xml: rebuild");
     }
-    let binaries: Vec<(String, Vec<u8>)> = binaries
-        .iter()
-        .map(|(folder, ext, path)| {
-            let bytes =
-                std::fs::read(path).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
-            (format!("binaries/{folder}/{model_identifier}.{ext}"), bytes)
-        })
-        .collect();
+    let mut entries: Vec<(String, Vec<u8>)> = Vec::new();
+    let mut folders: Vec<&str> = Vec::new();
+    if fmi3 {
+        let xml3 = crate::fmi3::model_description::from_fmi2(&xml, info.guid).unwrap_or_else(|e| {
+            fail(&format!(
+                "{}: no FMI 3.0 translation: {e}",
+                xml_path.display()
+            ))
+        });
+        entries.push(("modelDescription.xml".into(), xml3.into_bytes()));
+    } else {
+        entries.push(("modelDescription.xml".into(), xml.into_bytes()));
+    }
+    for (platform, ext, path) in &binaries {
+        let bytes =
+            std::fs::read(path).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+        let targets: &[&str] = if fmi3 {
+            platform_tuples(platform)
+        } else {
+            std::slice::from_ref(platform)
+        };
+        for folder in targets {
+            entries.push((
+                format!("binaries/{folder}/{model_identifier}.{ext}"),
+                bytes.clone(),
+            ));
+            folders.push(folder);
+        }
+    }
+    let terminals = root.join("modelDescription/terminalsAndIcons.xml");
+    if fmi3 && terminals.is_file() {
+        let bytes = std::fs::read(&terminals)
+            .unwrap_or_else(|e| fail(&format!("{}: {e}", terminals.display())));
+        entries.push(("terminalsAndIcons/terminalsAndIcons.xml".into(), bytes));
+    }
 
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).unwrap_or_else(|e| fail(&format!("{}: {e}", dir.display())));
@@ -194,8 +268,7 @@ pub fn run(spec: &PackageSpec<'_>) {
             .and_then(|_| zip.write_all(bytes).map_err(Into::into))
             .unwrap_or_else(|e| fail(&format!("writing {name}: {e}")));
     };
-    add("modelDescription.xml", xml.as_bytes());
-    for (name, bytes) in &binaries {
+    for (name, bytes) in &entries {
         add(name, bytes);
     }
     for (name, path) in &resources {
@@ -209,14 +282,11 @@ pub fn run(spec: &PackageSpec<'_>) {
     );
     zip.finish()
         .unwrap_or_else(|e| fail(&format!("finishing {}: {e}", out.display())));
-    let platforms: Vec<_> = binaries
-        .iter()
-        .map(|(name, _)| name.split('/').nth(1).unwrap_or_default())
-        .collect();
     println!(
-        "wrote {} ({}; {} resource file(s))",
+        "wrote {} (FMI {}; {}; {} resource file(s))",
         out.display(),
-        platforms.join(", "),
+        if fmi3 { "3.0" } else { "2.0" },
+        folders.join(", "),
         resources.len()
     );
 }

@@ -1,6 +1,7 @@
 //! `package-dc-motor`: writes `target/fmu/DcMotorPI.fmu` (of the main repository) from the
-//! built cdylib, with the main package's packager (`helical_gear_rotor::fmi::package`).
-//! Arguments as for `package-fmu`: `[--lib PATH] [--out PATH] [--resource FILE]...
+//! built cdylib, with the main package's packager (`helical_gear_rotor::fmi::package`);
+//! with `--fmi3` the FMI 3.0 FMU `target/fmu/DcMotorPI-fmi3.fmu`.
+//! Arguments as for `package-fmu`: `[--fmi3] [--lib PATH] [--out PATH] [--resource FILE]...
 //! [--binary PLATFORM=PATH]...`;
 //! `--update-guid` instead rewrites the modelDescription's guid to its content hash.
 
