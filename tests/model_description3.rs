@@ -3,7 +3,7 @@
 //! variable keeps name, value reference, type, causality, variability, initial, unit,
 //! min/max/nominal, start and description, in order; the Output and InitialUnknown lists
 //! and their dependencies are the 2.0 ones with indices turned into value references; the
-//! CoSimulation flags and the root are as FMI 3.0.2 names them (`schema/fmi3*.xsd`), the
+//! CoSimulation flags and the root are as FMI 3.0.2 names them (its fmi3*.xsd), the
 //! instantiationToken is the guid; and the terminals (`terminalsAndIcons.xml`) name
 //! variables of the XML with the causality, unit and member names their kind promises.
 

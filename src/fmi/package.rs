@@ -49,7 +49,7 @@ pub const PLATFORMS: [(&str, &str); 5] = [
     ("darwin64", "dylib"),
 ];
 
-/// The FMI 3.0 platform tuples (`docs/2_5_fmu_distribution.adoc` of FMI 3.0.2) each FMI 2.0
+/// The FMI 3.0 platform tuples (FMI 3.0.2, section 2.5 "FMU Distribution") each FMI 2.0
 /// platform's binary goes to in a 3.0 FMU; darwin64 is the universal (x86_64 + arm64) dylib
 /// of `.github/workflows/platforms.yml`.
 pub const PLATFORM_TUPLES: [(&str, &[&str]); 5] = [

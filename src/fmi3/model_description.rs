@@ -2,8 +2,8 @@
 //! the single source of names, value references, units, start values, descriptions, log
 //! categories, unit and type definitions and the default experiment.
 //!
-//! Rules (FMI 3.0.2, `docs/2_4_common_schema.adoc`, `docs/4_4_co-simulation_schema.adoc`,
-//! `schema/fmi3*.xsd`):
+//! Rules (FMI 3.0.2: sections 2.4 "FMI Description Schema" and 4.4 "FMI Description Schema"
+//! of Co-Simulation, and the standard's fmi3*.xsd):
 //! - root: `fmiVersion="3.0"`, `instantiationToken` = the caller's token (the 2.0 guid);
 //!   `guid` and `numberOfEventIndicators` (Model Exchange) dropped, the rest carried over;
 //! - `<CoSimulation>`: the flags of both versions carried over (`canGetAndSetFMUstate` →

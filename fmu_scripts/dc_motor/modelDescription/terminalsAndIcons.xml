@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- FMI 3.0 terminal of DcMotorPI (docs/2_4_common_schema.adoc, "Definition of Terminals";
+<!-- FMI 3.0 terminal of DcMotorPI (FMI 3.0.2, section 2.4 "Terminals and Icons";
   packaged as terminalsAndIcons/terminalsAndIcons.xml of the 3.0 FMU): the motor shaft, of
   the kind "_helical-gear-rotor_RotationalFlange" that the rotor FMU's drive flange has (why
   this project's own kind and not Modelica's Flange_a, and the sign conventions:
