@@ -387,14 +387,13 @@ fn motor_description_is_translated_variable_by_variable() {
     assert_eq!(check_conversion(MOTOR), 20);
 }
 
-/// `(terminal, memberName, variableName, variableKind)` of a terminalsAndIcons.xml, with
-/// its terminals' `(name, matchingRule, terminalKind)`.
-fn terminals(
-    rel: &str,
-) -> (
-    Vec<(String, String, String)>,
-    Vec<(String, String, String, String)>,
-) {
+/// `(name, matchingRule, terminalKind)` of each terminal.
+type Heads = Vec<(String, String, String)>;
+/// `(terminal, memberName, variableName, variableKind)` of each member.
+type Members = Vec<(String, String, String, String)>;
+
+/// The terminals and their members of a terminalsAndIcons.xml.
+fn terminals(rel: &str) -> (Heads, Members) {
     let all = nodes(&read(rel));
     assert_eq!(
         one(&all, "", "fmiTerminalsAndIcons").get("fmiVersion"),

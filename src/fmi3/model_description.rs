@@ -762,6 +762,32 @@ mod tests {
     }
 
     #[test]
+    fn type_definitions_become_3_0_types() {
+        let types = r#"<TypeDefinitions>
+    <SimpleType name="Angle" description="a"><Real quantity="Angle" unit="rad" min="0"/></SimpleType>
+    <SimpleType name="Count"><Integer max="9"/></SimpleType>
+    <SimpleType name="Mode"><Enumeration><Item name="off" value="0"/><Item name="on" value="1" description="running"/></Enumeration></SimpleType>
+  </TypeDefinitions>
+  <ModelVariables>"#;
+        let vars = format!(
+            r#"{TIME}<ScalarVariable name="m" valueReference="5" causality="parameter" variability="fixed"><Enumeration declaredType="Mode" start="1"/></ScalarVariable>"#
+        );
+        let out = from_fmi2(
+            &xml("", CS, &vars, "").replacen("<ModelVariables>", types, 1),
+            "{t}",
+        )
+        .unwrap();
+        for part in [
+            "  <TypeDefinitions>\n    <Float64Type name=\"Angle\" description=\"a\" quantity=\"Angle\" unit=\"rad\" min=\"0\"/>\n",
+            "    <Int32Type name=\"Count\" max=\"9\"/>\n",
+            "    <EnumerationType name=\"Mode\">\n      <Item name=\"off\" value=\"0\"/>\n      <Item name=\"on\" value=\"1\" description=\"running\"/>\n    </EnumerationType>\n  </TypeDefinitions>\n",
+            r#"<Enumeration name="m" valueReference="5" causality="parameter" variability="fixed" declaredType="Mode" start="1"/>"#,
+        ] {
+            assert!(out.contains(part), "{out}\nlacks {part}");
+        }
+    }
+
+    #[test]
     fn another_fmi_version_is_refused() {
         refused(
             &xml("", CS, TIME, "").replace("fmiVersion=\"2.0\"", "fmiVersion=\"1.0\""),
