@@ -10,5 +10,6 @@
 pub mod api;
 pub mod exports;
 pub mod logging;
+pub mod model_description;
 pub mod state_machine;
 pub mod types;
