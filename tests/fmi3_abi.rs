@@ -725,14 +725,7 @@ fn bad_do_step_arguments_are_refused() {
     assert_error_terminates(&f, s, seen, "ends after stopTime");
     // bad experiment arguments of fmi3EnterInitializationMode
     for (tol_def, tol, start, stop_def, stop, needle) in [
-        (
-            1,
-            -1.0,
-            0.0,
-            0,
-            0.0,
-            "tolerance -1 must be finite and > 0",
-        ),
+        (1, -1.0, 0.0, 0, 0.0, "tolerance -1 must be finite and > 0"),
         (0, 0.0, f64::NAN, 0, 0.0, "startTime NaN is not finite"),
         (0, 0.0, 1.0, 1, 0.5, "stopTime 0.5 must be >= startTime 1"),
     ] {

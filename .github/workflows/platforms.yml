@@ -1,6 +1,7 @@
 # Builds the rotor's cdylib on Linux, Windows and macOS, merges the three into one
-# HelicalGearRotor.fmu (package-fmu --binary, docs/fmu.md#platforms) and runs the FMPy
-# tests of tests/python/test_fmu.py against that FMU on each of the three systems.
+# HelicalGearRotor.fmu and HelicalGearRotor-fmi3.fmu (package-fmu --binary, docs/fmu.md#platforms)
+# and runs the FMPy tests of tests/python/test_fmu.py against the 2.0 FMU, and a validation
+# and a short run of the 3.0 FMU, on each of the three systems.
 # UNTESTED: written without access to GitHub's hosted runners; the local CI is .ci/run,
 # which does not call this workflow.
 name: platforms
@@ -65,18 +66,21 @@ jobs:
         with:
           pattern: cdylib-*
           path: cdylibs
-      - name: Package the three binaries into one FMU
+      - name: Package the three binaries into one FMU, FMI 2.0 and FMI 3.0
         run: |
-          cargo run --release --quiet --bin package-fmu -- \
-            --lib cdylibs/cdylib-linux64/libhelical_gear_rotor.so \
-            --binary win64=cdylibs/cdylib-win64/helical_gear_rotor.dll \
-            --binary darwin64=cdylibs/cdylib-darwin64/libhelical_gear_rotor.dylib \
-            --out fmu/HelicalGearRotor.fmu
+          for fmi in "" --fmi3; do
+            cargo run --release --quiet --bin package-fmu -- $fmi \
+              --lib cdylibs/cdylib-linux64/libhelical_gear_rotor.so \
+              --binary win64=cdylibs/cdylib-win64/helical_gear_rotor.dll \
+              --binary darwin64=cdylibs/cdylib-darwin64/libhelical_gear_rotor.dylib \
+              --out fmu/HelicalGearRotor.fmu
+          done
           unzip -l fmu/HelicalGearRotor.fmu
+          unzip -l fmu/HelicalGearRotor-fmi3.fmu
       - uses: actions/upload-artifact@v4
         with:
           name: HelicalGearRotor.fmu
-          path: fmu/HelicalGearRotor.fmu
+          path: fmu/HelicalGearRotor*.fmu
           if-no-files-found: error
 
   fmpy:
@@ -105,3 +109,14 @@ jobs:
         env:
           HGR_FMU: ${{ github.workspace }}/fmu/HelicalGearRotor.fmu
         run: python -m pytest -q tests/python/test_fmu.py
+      - name: The merged FMI 3.0 FMU validates and simulates in FMPy
+        shell: bash
+        run: |
+          python - <<'PY'
+          from fmpy import simulate_fmu
+          from fmpy.validation import validate_fmu
+          fmu = "fmu/HelicalGearRotor-fmi3.fmu"
+          assert validate_fmu(fmu) == [], validate_fmu(fmu)
+          r = simulate_fmu(fmu, stop_time=0.01, output_interval=1e-3, output=["mesh.force"])
+          assert len(r) == 11 and abs(r["mesh.force"]).max() > 0
+          PY

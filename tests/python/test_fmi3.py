@@ -1,12 +1,13 @@
 """The FMI 3.0 FMUs in FMPy: HelicalGearRotor-fmi3.fmu and DcMotorPI-fmi3.fmu are the same
 libraries as the 2.0 FMUs behind a second ABI, so on the same inputs they must give the
 2.0 FMUs' outputs bit for bit (the 2.0 FMUs are the ones checked against the physics'
-references elsewhere). Also: FMPy's validator on both, the FMU state serialized through
-fmi3SerializeFMUState into a fresh instance, and what an importer sees of the refusals."""
+references elsewhere). Also the FMU state serialized through fmi3SerializeFMUState into a
+fresh instance, and what an importer sees of a refusal. The XML and the schemas:
+test_fmi3_xml.py."""
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu, validate_fmu
+from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi3 import FMU3Slave
 
 from fmu_scripts.hgr.fmu import motor_fmu, motor_fmu3, rotor_fmu, rotor_fmu3
@@ -21,11 +22,16 @@ def outputs(path):
 
 
 def ripple_input():
-    """input_torque = 126 + 12.6 sin(2π·32 t) N·m, sampled finer than the step: FMPy applies
-    the interpolated value at each communication point, to both FMUs alike."""
+    """input_torque = 126 + 12.6 sin(2π·32 t) N·m, sampled finer than the step (FMPy applies
+    the interpolated value at each communication point, to both FMUs alike); the other
+    inputs at their start values."""
+    md = read_model_description(str(rotor_fmu()))
+    inputs = [v for v in md.modelVariables if v.causality == "input"]
     t = np.linspace(0.0, STOP, 501)
-    signal = np.zeros(t.size, dtype=[("time", np.float64), ("input_torque", np.float64)])
+    signal = np.zeros(t.size, dtype=[("time", np.float64)] + [(v.name, np.float64) for v in inputs])
     signal["time"] = t
+    for v in inputs:
+        signal[v.name] = float(v.start)
     signal["input_torque"] = TORQUE + RIPPLE * np.sin(2 * np.pi * RIPPLE_HZ * t)
     return signal
 
@@ -35,28 +41,6 @@ def run(path, **kwargs):
                         output=outputs(path), **kwargs)
 
 
-@pytest.mark.parametrize("fmu3", [rotor_fmu3, motor_fmu3], ids=["rotor", "motor"])
-def test_fmpy_validates_the_fmi3_fmu(fmu3):
-    assert validate_fmu(str(fmu3())) == []
-    md = read_model_description(str(fmu3()))
-    assert md.fmiVersion == "3.0" and md.coSimulation is not None
-    assert md.modelExchange is None and md.scheduledExecution is None
-
-
-def test_same_names_value_references_units_and_starts_as_fmi2():
-    for fmu2, fmu3 in [(rotor_fmu, rotor_fmu3), (motor_fmu, motor_fmu3)]:
-        md2 = read_model_description(str(fmu2()))
-        md3 = read_model_description(str(fmu3()))
-        assert md3.instantiationToken == md2.guid
-        v2 = {v.name: v for v in md2.modelVariables}
-        v3 = {v.name: v for v in md3.modelVariables}
-        assert v2.keys() == v3.keys()
-        for name, a in v2.items():
-            b = v3[name]
-            assert (a.valueReference, a.causality, a.variability, a.unit, a.start) == \
-                (b.valueReference, b.causality, b.variability, b.unit, b.start), name
-
-
 def test_the_rotor_gives_the_fmi2_outputs_bit_for_bit():
     """0.05 s of the paper's case with the 32 Hz ripple on input_torque, step 1 ms."""
     r2 = run(rotor_fmu(), input=ripple_input())
@@ -64,7 +48,7 @@ def test_the_rotor_gives_the_fmi2_outputs_bit_for_bit():
     assert len(r2) == len(r3) == round(STOP / STEP) + 1
     assert np.array_equal(r2["time"], r3["time"])
     names = outputs(rotor_fmu())
-    assert len(names) > 100
+    assert names == outputs(rotor_fmu3()) and len(set(names)) == len(names) > 0
     for name in names:
         assert np.array_equal(r2[name], r3[name]), name
     # the run is not trivial: the rotor responds to the ripple
