@@ -13,13 +13,7 @@ for b in ${HGR_EXTRA_BINARIES:-}; do
   extra+=(--binary "$b")
 done
 cargo build --release --lib
-# The 3.0 run takes the same arguments, except that --out X.fmu becomes X-fmi3.fmu.
-args3=()
-prev=""
-for a in "$@"; do
-  if [ "$prev" = "--out" ]; then a="${a%.fmu}-fmi3.fmu"; fi
-  args3+=("$a")
-  prev="$a"
-done
+source fmu_scripts/fmi3_args.sh
+fmi3_args "$@"
 cargo run --release --quiet --bin package-fmu -- --lib target/release/libhelical_gear_rotor.so "${extra[@]}" "$@"
-cargo run --release --quiet --bin package-fmu -- --fmi3 --lib target/release/libhelical_gear_rotor.so "${extra[@]}" "${args3[@]}"
+cargo run --release --quiet --bin package-fmu -- --fmi3 --lib target/release/libhelical_gear_rotor.so "${extra[@]}" "${FMI3_ARGS[@]}"

@@ -12,13 +12,7 @@ if [ "${1:-}" = "--update-guid" ]; then
   exec cargo run --release --quiet --bin package-dc-motor -- --update-guid
 fi
 cargo build --release --lib
-# The 3.0 run takes the same arguments, except that --out X.fmu becomes X-fmi3.fmu.
-args3=()
-prev=""
-for a in "$@"; do
-  if [ "$prev" = "--out" ]; then a="${a%.fmu}-fmi3.fmu"; fi
-  args3+=("$a")
-  prev="$a"
-done
+source ../fmi3_args.sh
+fmi3_args "$@"
 cargo run --release --quiet --bin package-dc-motor -- "$@"
-cargo run --release --quiet --bin package-dc-motor -- --fmi3 "${args3[@]}"
+cargo run --release --quiet --bin package-dc-motor -- --fmi3 "${FMI3_ARGS[@]}"

@@ -8,8 +8,9 @@
 //! outputs at one communication point do not change until the time does.
 //!
 //! # The oracle
-//! Written from the FMI 3.0.2 text (`docs/2_3_common_states.adoc`,
-//! `docs/4_2_co-simulation_api.adoc`, `docs/2_2_common_mechanisms.adoc`), independently of
+//! Written from the FMI 3.0.2 text (its sections "State Machine and Semantics" of the
+//! common concepts, "State Machine for Co-Simulation" and "Status Returned by Functions"),
+//! independently of
 //! `src/fmi3/state_machine.rs`. This FMU has `hasEventMode = false` (eventModeUsed is
 //! refused), no structural parameters, no clocks and no intermediate update, so its states
 //! are Instantiated, Initialization Mode, Step Mode and Terminated:

@@ -68,12 +68,12 @@ jobs:
           path: cdylibs
       - name: Package the three binaries into one FMU, FMI 2.0 and FMI 3.0
         run: |
-          for fmi in "" --fmi3; do
-            cargo run --release --quiet --bin package-fmu -- $fmi \
+          for fmi in "" -fmi3; do
+            cargo run --release --quiet --bin package-fmu -- ${fmi:+--fmi3} \
               --lib cdylibs/cdylib-linux64/libhelical_gear_rotor.so \
               --binary win64=cdylibs/cdylib-win64/helical_gear_rotor.dll \
               --binary darwin64=cdylibs/cdylib-darwin64/libhelical_gear_rotor.dylib \
-              --out fmu/HelicalGearRotor.fmu
+              --out "fmu/HelicalGearRotor$fmi.fmu"
           done
           unzip -l fmu/HelicalGearRotor.fmu
           unzip -l fmu/HelicalGearRotor-fmi3.fmu

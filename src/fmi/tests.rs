@@ -273,9 +273,9 @@ fn panic_becomes_error_state_and_reset_recovers() {
     }
     let log = sink.0.lock().unwrap();
     assert!(
-        log.iter().any(
-            |(_, _, m)| m.contains("panic: deliberate test panic") && m.contains("error state")
-        ),
+        log.iter()
+            .any(|(_, _, m)| m.contains("panic: deliberate test panic")
+                && m.contains("in the state Error")),
         "{log:?}"
     );
 }

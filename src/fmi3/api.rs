@@ -252,39 +252,30 @@ fn absent_type<M: FmuModel>(vrs: &[u32], ty: &str) -> FmiResult {
     }))
 }
 
-pub unsafe fn get_float64<M: FmuModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    unsafe {
-        call::<M>(c, Fmi3Fn::Get("fmi3GetFloat64"), |inst| {
-            check_n_values(nvr, n_values)?;
-            let vr = slice(vr, nvr, "valueReferences")?;
-            let values = slice_mut(values, nvr, "values")?;
-            inst.get_real(vr, values)
-        })
-    }
+/// fmi3Get{Float64, Int32, String}: the shared getter of the same element type.
+macro_rules! getter {
+    ($name:ident, $c:literal, $method:ident, $t:ty) => {
+        pub unsafe fn $name<M: FmuModel>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            values: *mut $t,
+            n_values: usize,
+        ) -> fmi3Status {
+            unsafe {
+                call::<M>(c, Fmi3Fn::Get($c), |inst| {
+                    check_n_values(nvr, n_values)?;
+                    let vr = slice(vr, nvr, "valueReferences")?;
+                    let values = slice_mut(values, nvr, "values")?;
+                    inst.$method(vr, values)
+                })
+            }
+        }
+    };
 }
-
-pub unsafe fn get_int32<M: FmuModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    unsafe {
-        call::<M>(c, Fmi3Fn::Get("fmi3GetInt32"), |inst| {
-            check_n_values(nvr, n_values)?;
-            let vr = slice(vr, nvr, "valueReferences")?;
-            let values = slice_mut(values, nvr, "values")?;
-            inst.get_integer(vr, values)
-        })
-    }
-}
+getter!(get_float64, "fmi3GetFloat64", get_real, fmi3Float64);
+getter!(get_int32, "fmi3GetInt32", get_integer, fmi3Int32);
+getter!(get_string, "fmi3GetString", get_string, fmi3String);
 
 pub unsafe fn get_boolean<M: FmuModel>(
     c: fmi3Instance,
@@ -308,23 +299,6 @@ pub unsafe fn get_boolean<M: FmuModel>(
     }
 }
 
-pub unsafe fn get_string<M: FmuModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3String,
-    n_values: usize,
-) -> fmi3Status {
-    unsafe {
-        call::<M>(c, Fmi3Fn::Get("fmi3GetString"), |inst| {
-            check_n_values(nvr, n_values)?;
-            let vr = slice(vr, nvr, "valueReferences")?;
-            let values = slice_mut(values, nvr, "values")?;
-            inst.get_string(vr, values)
-        })
-    }
-}
-
 /// fmi3Get{Float32, Int8, …, UInt64, Binary}: no variable has these types.
 pub unsafe fn get_absent<M: FmuModel>(
     c: fmi3Instance,
@@ -342,37 +316,28 @@ pub unsafe fn get_absent<M: FmuModel>(
     }
 }
 
-pub unsafe fn set_float64<M: FmuModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    unsafe {
-        call::<M>(c, Fmi3Fn::Set("fmi3SetFloat64"), |inst| {
-            check_n_values(nvr, n_values)?;
-            let vr = slice(vr, nvr, "valueReferences")?;
-            inst.set_real(vr, slice(values, nvr, "values")?)
-        })
-    }
+/// fmi3Set{Float64, Int32}: the shared setter of the same element type.
+macro_rules! setter {
+    ($name:ident, $c:literal, $method:ident, $t:ty) => {
+        pub unsafe fn $name<M: FmuModel>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            values: *const $t,
+            n_values: usize,
+        ) -> fmi3Status {
+            unsafe {
+                call::<M>(c, Fmi3Fn::Set($c), |inst| {
+                    check_n_values(nvr, n_values)?;
+                    let vr = slice(vr, nvr, "valueReferences")?;
+                    inst.$method(vr, slice(values, nvr, "values")?)
+                })
+            }
+        }
+    };
 }
-
-pub unsafe fn set_int32<M: FmuModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    unsafe {
-        call::<M>(c, Fmi3Fn::Set("fmi3SetInt32"), |inst| {
-            check_n_values(nvr, n_values)?;
-            let vr = slice(vr, nvr, "valueReferences")?;
-            inst.set_integer(vr, slice(values, nvr, "values")?)
-        })
-    }
-}
+setter!(set_float64, "fmi3SetFloat64", set_real, fmi3Float64);
+setter!(set_int32, "fmi3SetInt32", set_integer, fmi3Int32);
 
 pub unsafe fn set_boolean<M: FmuModel>(
     c: fmi3Instance,
