@@ -1,29 +1,34 @@
 """The motor and the gearbox as one SSP 1.0 system (fmu_scripts/ssp.py, written to
 target/ssp/MotorGearbox.ssp by fmu_scripts/build_ssp.sh): the archive, its XML against the
-SSP 1.0 schemas that FMPy ships, and the system run by FMPy and by libcosim (and by
-OMSimulator where it is installed).
+SSP 1.0 schemas that FMPy ships, and the system run by FMPy, by libcosim and by OMSimulator
+(that test skips where OMSimulator is not importable).
 
 Run: bash fmu_scripts/test_python.sh, or from the repository root
      .venv/bin/python -m pytest -q tests/python/test_ssp.py
+(with OMSimulator: PYTHONPATH=<its install>/lib/x86_64-linux-gnu, docs/fmu.md "Building
+OMSimulator").
 
-The two masters run the same 0.1 s from rest, set-point 2500 rpm, h = 1e-4 s. They agree to
-round-off only because the comparison is made the same on both sides:
+The masters run the same 0.1 s from rest, set-point 2500 rpm, h = 1e-4 s. They agree to
+round-off only because the comparison is made the same on every side:
 * FMPy's simulate_ssp applies no ssd:ParameterBinding: the test hands it the SSD's bindings
-  as its parameter_set (names "instance.variable"), as libcosim applies them;
+  as its parameter_set (names "instance.variable"), as libcosim and OMSimulator apply them;
 * FMPy feeds every connected input 0.0 on the first step, libcosim the FMUs' initial
   outputs: from rest both are 0 (no current, no speed);
-* FMPy ignores the DefaultExperiment and its OSP step annotation: the test passes the stop
-  time and the step;
+* FMPy ignores the DefaultExperiment and its OSP step annotation, and OMSimulator's Python
+  API takes the stop time from it: the test passes the stop time and the step to both;
 * FMPy's row k is stamped with the step's start time and holds the values at its end;
 * the SSD lists only the connected inputs: FMPy's simulate_ssp wires an unconnected input
   connector to the source of the connection matched before it (with every input listed,
-  rotor.drive.speed would drive motor.speed_setpoint and motor.torque rotor.load_torque).
+  rotor.drive.speed would drive dcmotor.speed_setpoint and dcmotor.torque
+  rotor.load_torque).
 """
 
+import multiprocessing
 import os
 import pathlib
 import zipfile
 import xml.etree.ElementTree as ET
+from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import pytest
@@ -34,9 +39,10 @@ from fmu_scripts import ssp
 NS = ssp.NS
 T_RUN = 0.1  # [s]
 RES = "resources"  # the archive's folder, not the repository's
-FILES = {"SystemStructure.ssd", f"{RES}/paper_case.ssv", f"{RES}/HelicalGearRotor.fmu",
-         f"{RES}/DcMotorPI.fmu"}
-SHARED = [("rotor", "drive.speed"), ("motor", "torque"), ("motor", "current")]
+ROTOR, MOTOR = ssp.ROTOR, ssp.MOTOR  # the instance names, "rotor" and "dcmotor"
+FILES = {"SystemStructure.ssd", f"{RES}/rotor.ssv", f"{RES}/dcmotor.ssv",
+         f"{RES}/HelicalGearRotor.fmu", f"{RES}/DcMotorPI.fmu"}
+SHARED = [(ROTOR, "drive.speed"), (MOTOR, "torque"), (MOTOR, "current")]
 
 
 @pytest.fixture(scope="module")
@@ -53,16 +59,16 @@ def ssd(archive):
 
 
 @pytest.fixture(scope="module")
-def ssv(archive):
+def ssvs(archive):
+    """The parameter sets by instance name."""
     with zipfile.ZipFile(archive) as z:
-        return ET.fromstring(z.read(ssp.PARAMETER_SET))
+        return {inst: ET.fromstring(z.read(path)) for inst, path in ssp.PARAMETER_SETS.items()}
 
 
 @pytest.fixture(scope="module")
 def models(fmu_path, motor_path):
     """FMPy's reading of the two model descriptions (not ssp.py's), by instance name."""
-    return {"rotor": read_model_description(fmu_path),
-            "motor": read_model_description(motor_path)}
+    return {ROTOR: read_model_description(fmu_path), MOTOR: read_model_description(motor_path)}
 
 
 def components(ssd):
@@ -84,18 +90,19 @@ def test_the_built_archive_is_the_fresh_one(archive):
     assert ssp.SSP.read_bytes() == archive.read_bytes()
 
 
-def test_the_xml_validates_against_the_ssp_1_0_schemas(ssd, ssv):
+def test_the_xml_validates_against_the_ssp_1_0_schemas(ssd, ssvs):
     from lxml import etree
     import fmpy.ssp
     schemas = pathlib.Path(fmpy.ssp.__file__).parent / "schema"
-    for root, xsd in [(ssd, "SystemStructureDescription.xsd"),
-                      (ssv, "SystemStructureParameterValues.xsd")]:
+    files = [(ssd, "SystemStructureDescription.xsd")]
+    files += [(ssv, "SystemStructureParameterValues.xsd") for ssv in ssvs.values()]
+    for root, xsd in files:
         schema = etree.XMLSchema(file=str(schemas / xsd))
         doc = etree.fromstring(ET.tostring(root))
         assert schema.validate(doc), schema.error_log
         assert root.get("version") == "1.0"
     assert ssd.tag == f"{{{NS['ssd']}}}SystemStructureDescription"
-    assert ssv.tag == f"{{{NS['ssv']}}}ParameterSet"
+    assert all(ssv.tag == f"{{{NS['ssv']}}}ParameterSet" for ssv in ssvs.values())
 
 
 def test_the_components_carry_the_fmus_variables(ssd, models):
@@ -103,7 +110,7 @@ def test_the_components_carry_the_fmus_variables(ssd, models):
     and unit; of the inputs, the connected ones."""
     comps = components(ssd)
     assert {n: c.get("source") for n, c in comps.items()} == ssp.SOURCES
-    connected = {"rotor": {"input_torque"}, "motor": {"shaft_speed"}}
+    connected = {ROTOR: {"input_torque"}, MOTOR: {"shaft_speed"}}
     for name, md in models.items():
         want = {v.name: (v.causality, v.type, v.unit) for v in md.modelVariables
                 if v.causality in ("output", "parameter", "calculatedParameter")
@@ -121,8 +128,8 @@ def test_the_connections_are_the_two_way_coupling(ssd, models):
     conns = [tuple(c.get(k) for k in ("startElement", "startConnector", "endElement",
                                       "endConnector"))
              for c in ssd.iterfind("ssd:System/ssd:Connections/ssd:Connection", NS)]
-    assert conns == [("motor", "torque", "rotor", "input_torque"),
-                     ("rotor", "drive.speed", "motor", "shaft_speed")]
+    assert conns == [(MOTOR, "torque", ROTOR, "input_torque"),
+                     (ROTOR, "drive.speed", MOTOR, "shaft_speed")]
     var = {i: {v.name: v for v in md.modelVariables} for i, md in models.items()}
     for a, ac, b, bc in conns:
         assert (var[a][ac].causality, var[b][bc].causality) == ("output", "input")
@@ -141,37 +148,47 @@ def test_the_units_have_si_base_exponents(ssd):
     assert used == set(units)
 
 
-def test_the_parameter_set_is_the_scenarios_bound_to_both(ssd, ssv, models):
+def test_each_component_binds_its_own_parameter_set(ssd, ssvs, models):
     """The short scenario's start values that differ from the FMUs' own (the set-point at
-    its hold value), each the name of a variable of one FMU only; both components bind the
-    file."""
+    its hold value), in one set per component holding only names of its FMU (OMSimulator
+    stops at the first name a component lacks); no name has its instance's name as a
+    segment (OMSimulator's Python API would drop it: motor.J on an instance "motor" is J)."""
     params = {}
-    for p in ssv.iterfind("ssv:Parameters/ssv:Parameter", NS):
-        (t,) = list(p)
-        params[p.get("name")] = (t.tag.split("}")[1], float(t.get("value")))
-    assert params == {"drive.mode": ("Integer", 1), "drive.inertia": ("Real", 0.02),
-                      "load.inertia": ("Real", 0.3), "input_speed": ("Real", 0.0),
-                      "input_torque": ("Real", 0.0), "motor.speed_input": ("Integer", 1),
-                      "motor.J": ("Real", 0.02), "speed_setpoint": ("Real", 2500.0)}
+    for inst, ssv in ssvs.items():
+        assert ssv.get("name") == inst
+        for p in ssv.iterfind("ssv:Parameters/ssv:Parameter", NS):
+            (t,) = list(p)
+            params[inst, p.get("name")] = (t.tag.split("}")[1], float(t.get("value")))
+    assert params == {
+        (ROTOR, "drive.mode"): ("Integer", 1), (ROTOR, "drive.inertia"): ("Real", 0.02),
+        (ROTOR, "load.inertia"): ("Real", 0.3), (ROTOR, "input_speed"): ("Real", 0.0),
+        (ROTOR, "input_torque"): ("Real", 0.0), (MOTOR, "motor.speed_input"): ("Integer", 1),
+        (MOTOR, "motor.J"): ("Real", 0.02), (MOTOR, "speed_setpoint"): ("Real", 2500.0)}
     names = {i: {v.name for v in md.modelVariables} for i, md in models.items()}
-    for name in params:
-        assert (name in names["rotor"]) != (name in names["motor"]), name
-    for comp in components(ssd).values():
+    for inst, name in params:
+        assert name in names[inst] and inst not in name.split("."), (inst, name)
+    for inst, comp in components(ssd).items():
         (b,) = comp.iterfind("ssd:ParameterBindings/ssd:ParameterBinding", NS)
-        assert b.get("source") == ssp.PARAMETER_SET
+        assert b.get("source") == ssp.PARAMETER_SETS[inst]
+        assert b.get("prefix") is None  # libcosim would ignore one
 
 
-def test_the_default_experiment(ssd):
+def test_the_default_experiment_and_the_masters_step_annotations(ssd):
+    """The scenario's length; the step for libcosim (OSP) and for OMSimulator's file import
+    (OpenModelica: a fixed-step master, without which it cannot add the system)."""
     exp = ssd.find("ssd:DefaultExperiment", NS)
     assert (float(exp.get("startTime")), float(exp.get("stopTime"))) == (0.0, 1.6)
     step = exp.find("ssd:Annotations/ssc:Annotation/osp:Algorithm/osp:FixedStepAlgorithm", NS)
     assert float(step.get("baseStepSize")) == ssp.STEP
+    (ann,) = ssd.iterfind("ssd:System/ssd:Annotations/ssc:Annotation", NS)
+    assert ann.get("type") == "org.openmodelica"
+    master = ann.find("oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster", NS)
+    assert master.get("description") == "oms-ma" and float(master.get("stepSize")) == ssp.STEP
 
 
 def fmpy_parameter_set(archive):
     """The SSD's component bindings as one fmpy ParameterSet of "instance.variable" names,
-    each parameter given to the components that have the variable (SSP: unmatched names
-    are ignored)."""
+    as libcosim and OMSimulator apply them (each name is one of its component's)."""
     from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
     system = read_ssd(str(archive)).system  # validates against the schema too
     out = ParameterSet(name="bindings")
@@ -181,9 +198,10 @@ def fmpy_parameter_set(archive):
             names = {v.name for v in md.modelVariables}
             for binding in comp.parameterBindings:
                 for ps in binding.parameterValues:
-                    out.parameters += [Parameter(name=f"{comp.name}.{p.name}", type=p.type,
-                                                 value=p.value)
-                                       for p in ps.parameters if p.name in names]
+                    for p in ps.parameters:
+                        assert p.name in names, (comp.name, p.name)
+                        out.parameters.append(Parameter(name=f"{comp.name}.{p.name}",
+                                                        type=p.type, value=p.value))
     return out
 
 
@@ -201,7 +219,7 @@ def libcosim_run(archive, fmpy_run):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
-    log_output_level(CosimLogLevel.ERROR)  # each component warns of the other's names
+    log_output_level(CosimLogLevel.ERROR)  # not its info on loading each FMU
     execution = CosimExecution.from_ssp_file(str(archive))
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer)
@@ -229,30 +247,59 @@ def test_fmpy_and_libcosim_run_the_system_alike(fmpy_run, libcosim_run):
 def test_the_run_is_the_torque_driven_coupling(fmpy_run):
     """Not a run at rest: the parameter set took (torque-driven train, the motor's speed
     from it, the set-point), and the speed exchanged is the train's."""
-    speed, shaft = fmpy_run["rotor.drive.speed"], fmpy_run["motor.shaft_speed"]
-    torque, input_torque = fmpy_run["motor.torque"], fmpy_run["rotor.input_torque"]
+    speed, shaft = fmpy_run[f"{ROTOR}.drive.speed"], fmpy_run[f"{MOTOR}.shaft_speed"]
+    torque, input_torque = fmpy_run[f"{MOTOR}.torque"], fmpy_run[f"{ROTOR}.input_torque"]
     assert np.array_equal(speed, shaft) and np.array_equal(torque, input_torque)
     assert 0.0 < speed[-1] < 2500.0
     assert np.all(np.diff(speed[:200]) > 0.0)
 
 
-def test_omsimulator_runs_the_system(archive):
-    """Where OMSimulator is installed (docs/fmu.md, "Building OMSimulator"): it imports the
-    file and runs it to the end with the same step."""
-    capi = pytest.importorskip(
-        "OMSimulator.capi", reason="OMSimulator is not importable: build it from source "
-        "(docs/fmu.md, Building OMSimulator) and put the install's lib/x86_64-linux-gnu on "
+def omsimulator():
+    """OMSimulator's Python package, or a skip saying how to get it."""
+    return pytest.importorskip(
+        "OMSimulator", reason="OMSimulator is not importable: build it from source (docs/"
+        "fmu.md, Building OMSimulator) and put the install's lib/x86_64-linux-gnu on "
         "PYTHONPATH")
-    oms = capi.Capi
-    model, status = oms.importFile(str(archive))
-    assert status == 0, status
-    root = f"{model}.{ssp.SYSTEM}"
-    assert oms.setStopTime(model, T_RUN) == 0
-    assert oms.setFixedStepSize(root, ssp.STEP) == 0
-    for call in (oms.instantiate, oms.initialize, oms.simulate):
-        assert call(model) == 0, call
-    speed, status = oms.getReal(f"{root}.rotor.drive.speed")
-    print(f"OMSimulator rotor.drive.speed {speed!r}")
-    assert status == 0 and 0.0 < speed < 2500.0, (speed, status)
-    oms.terminate(model)
-    oms.delete(model)
+
+
+def _omsimulator_values(archive, temp_dir, crefs):
+    """In a child process, so that OMSimulator's crashes fail the test, not the session (a
+    name its FMU lacks ends its 3.x Python API in a segmentation fault)."""
+    import OMSimulator as oms
+    model = oms.SSP(archive, temp_dir=temp_dir).instantiate()
+    try:
+        model.setResultFile("")  # else it writes model_res.mat into the working directory
+        model.setStopTime(T_RUN)
+        model.setFixedStepSize(ssp.STEP)  # only once instantiated
+        model.initialize()
+        model.simulate()
+        values = {cref: model.getValue(oms.CRef(ssp.SYSTEM, *cref)) for cref in crefs}
+        model.terminate()
+    finally:
+        model.delete()
+    return values
+
+
+@pytest.fixture(scope="module")
+def omsimulator_run(archive, tmp_path_factory):
+    """OMSimulator's 3.x Python API with the file as it is (its bindings applied by
+    OMSimulator itself); the stop time and the step set as for FMPy, no result file. The
+    shared outputs and two parameters by (instance, name)."""
+    omsimulator()
+    crefs = SHARED + [(MOTOR, "motor.J"), (ROTOR, "drive.inertia")]
+    spawn = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=1, mp_context=spawn) as pool:
+        return pool.submit(_omsimulator_values, str(archive),
+                           str(tmp_path_factory.mktemp("oms")), crefs).result()
+
+
+def test_omsimulator_runs_the_system_as_fmpy_and_libcosim(fmpy_run, libcosim_run,
+                                                           omsimulator_run):
+    """OMSimulator applied the parameter sets itself (motor.J kept its name) and gives the
+    other masters' result, to the same 1e-9."""
+    assert omsimulator_run[MOTOR, "motor.J"] == omsimulator_run[ROTOR, "drive.inertia"] == 0.02
+    last, (_, cosim) = fmpy_run[-1], libcosim_run
+    for inst, name in SHARED:
+        a, b, c = omsimulator_run[inst, name], float(last[f"{inst}.{name}"]), cosim[inst, name]
+        print(f"{inst}.{name}: OMSimulator {a!r}, FMPy {b!r}, libcosim {c!r}")
+        assert abs(a - b) <= 1e-9 * abs(b) and abs(a - c) <= 1e-9 * abs(c), (inst, name)
