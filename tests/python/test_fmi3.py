@@ -131,3 +131,37 @@ def test_an_importer_sees_a_status_and_a_message_and_a_terminated_instance(unpac
     fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=STEP)
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_omsimulator_runs_both_rotor_fmus_as_fmpy_does(tmp_path):
+    """Each rotor FMU (2.0 and 3.0) as a single-FMU model in OMSimulator's 3.x Python API
+    where it is installed (docs/fmu.md, "Building OMSimulator"): 0.01 s at 1 ms with
+    input_torque = 10 N·m give FMPy's simulate_fmu outputs bit for bit. Not the paper's
+    126 N·m: its fmi2Warning/fmi3Warning from ExitInitializationMode (the validity
+    warnings) is a failure to OMSimulator, which then does not initialize."""
+    oms = pytest.importorskip(
+        "OMSimulator", reason="OMSimulator is not importable: build it from source (docs/"
+        "fmu.md, Building OMSimulator) and put the install's lib/x86_64-linux-gnu on "
+        "PYTHONPATH")
+    stop, step, names = 0.01, 1e-3, ["mesh.force", "mesh.dte", "gear1.y"]
+    for path in (rotor_fmu(), rotor_fmu3()):
+        ssp = oms.SSP(temp_dir=str(tmp_path))
+        ssp.addResource(str(path), new_name="resources/rotor.fmu")
+        ssp.addComponent(oms.CRef("default", "rotor"), "resources/rotor.fmu")
+        ssp.setValue(oms.CRef("default", "rotor", "input_torque"), 10.0)
+        model = ssp.instantiate()
+        try:
+            model.setResultFile("")  # else it writes model_res.mat into the working directory
+            model.setStopTime(stop)
+            model.setFixedStepSize(step)
+            model.initialize()
+            model.simulate()
+            got = [model.getValue(oms.CRef("default", "rotor", n)) for n in names]
+            model.terminate()
+        finally:
+            model.delete()  # the API names every model "model": free it for the next
+        ref = simulate_fmu(str(path), stop_time=stop, step_size=step, output_interval=step,
+                           start_values={"input_torque": 10.0}, output=names)[-1]
+        assert ref["time"] == pytest.approx(stop, abs=1e-12)
+        assert got == [float(ref[n]) for n in names], path
+        assert abs(got[0]) > 1000.0  # the mesh is loaded: not a run at rest
