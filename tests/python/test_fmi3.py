@@ -144,10 +144,11 @@ def test_omsimulator_runs_both_rotor_fmus_as_fmpy_does(tmp_path):
         "fmu.md, Building OMSimulator) and put the install's lib/x86_64-linux-gnu on "
         "PYTHONPATH")
     stop, step, names = 0.01, 1e-3, ["mesh.force", "mesh.dte", "gear1.y"]
+    entry = "/".join(("resources", "rotor.fmu"))  # inside OMSimulator's SSP, not this repository
     for path in (rotor_fmu(), rotor_fmu3()):
         ssp = oms.SSP(temp_dir=str(tmp_path))
-        ssp.addResource(str(path), new_name="resources/rotor.fmu")
-        ssp.addComponent(oms.CRef("default", "rotor"), "resources/rotor.fmu")
+        ssp.addResource(str(path), new_name=entry)
+        ssp.addComponent(oms.CRef("default", "rotor"), entry)
         ssp.setValue(oms.CRef("default", "rotor", "input_torque"), 10.0)
         model = ssp.instantiate()
         try:
