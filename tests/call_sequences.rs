@@ -745,26 +745,15 @@ fn run_sequence(calls: &[Call], stats: &Stats) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// Random sequences per test unless `HGR_SEQUENCES` says otherwise.
+const SEQUENCES: u32 = 5_000;
+
 fn sequences() -> u32 {
-    std::env::var("HGR_SEQUENCES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(5_000)
+    sequence_count(SEQUENCES)
 }
 
 fn check(name: &str, seed: u8, prefix: Vec<Call>, min_ok_steps: usize) {
-    let config = ProptestConfig {
-        cases: sequences(),
-        failure_persistence: None,
-        ..ProptestConfig::default()
-    };
-    let mut runner = proptest::test_runner::TestRunner::new_with_rng(
-        config,
-        proptest::test_runner::TestRng::from_seed(
-            proptest::test_runner::RngAlgorithm::ChaCha,
-            &[seed; 32],
-        ),
-    );
+    let mut runner = seeded_runner(seed, SEQUENCES);
     let stats = Stats::default();
     let started = std::time::Instant::now();
     let result = runner.run(&proptest::collection::vec(call(), 1..40), |calls| {

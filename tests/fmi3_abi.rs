@@ -14,8 +14,8 @@
 #![cfg(feature = "fmi")]
 #![allow(non_snake_case, non_upper_case_globals, clippy::type_complexity)]
 
-mod support;
 mod support3;
+use support3::support;
 use support3::*;
 
 /// The communication step of the comparisons \[s\].

@@ -1,6 +1,7 @@
 //! dlopen/dlsym helpers shared by the C-ABI tests of every FMU built on the FMI layer:
 //! this package's tests/fmi_abi.rs (rotor) and fmu_scripts/dc_motor/tests/fmi_abi.rs
-//! (motor), which include it with `#[path]`. Not a test target itself (a subdirectory).
+//! (motor), which include it with `#[path]`, and the FMI 3.0 loader `tests/support3`
+//! (with `#[macro_use]`, for [`fmu_api!`]). Not a test target itself (a subdirectory).
 #![allow(dead_code, non_snake_case, clippy::type_complexity)]
 
 use helical_gear_rotor::fmi::types::*;
@@ -10,13 +11,20 @@ use std::sync::{Arc, OnceLock};
 pub type C = fmi2Component;
 pub type Vr = *const fmi2ValueReference;
 
+/// `fmu_api!(Table { symbol: fn type, … })`: the struct `Table` of the library's C
+/// functions, each resolved by name at load and checked present (`Table::load(handle)`),
+/// and `Table::COUNT`, the number of symbols.
 macro_rules! fmu_api {
-    ($($name:ident : $ty:ty),* $(,)?) => {
-        pub struct Api { $(pub $name: $ty,)* }
-        impl Api {
-            unsafe fn load(lib: *mut c_void) -> Api {
+    ($api:ident { $($name:ident : $ty:ty),* $(,)? }) => {
+        pub struct $api { $(pub $name: $ty,)* }
+        impl $api {
+            /// Every symbol, resolved from `lib` (a dlopen handle).
+            ///
+            /// # Safety
+            /// `lib` exports these symbols with exactly these C signatures.
+            unsafe fn load(lib: *mut c_void) -> $api {
                 unsafe {
-                    Api { $($name: {
+                    $api { $($name: {
                         let sym = CString::new(stringify!($name)).unwrap();
                         let p = libc::dlsym(lib, sym.as_ptr());
                         assert!(!p.is_null(), "symbol {} missing", stringify!($name));
@@ -24,11 +32,13 @@ macro_rules! fmu_api {
                     },)* }
                 }
             }
+            /// How many symbols the table resolves.
+            pub const COUNT: usize = [$(stringify!($name)),*].len();
         }
     };
 }
 
-fmu_api! {
+fmu_api!(Api {
     fmi2GetTypesPlatform: unsafe extern "C" fn() -> fmi2String,
     fmi2GetVersion: unsafe extern "C" fn() -> fmi2String,
     fmi2SetDebugLogging: unsafe extern "C" fn(C, fmi2Boolean, usize, *const fmi2String) -> fmi2Status,
@@ -63,7 +73,7 @@ fmu_api! {
     fmi2GetIntegerStatus: unsafe extern "C" fn(C, fmi2StatusKind, *mut i32) -> fmi2Status,
     fmi2GetBooleanStatus: unsafe extern "C" fn(C, fmi2StatusKind, *mut i32) -> fmi2Status,
     fmi2GetStringStatus: unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2String) -> fmi2Status,
-}
+});
 
 pub use fmi2Status::*;
 
@@ -84,15 +94,18 @@ pub fn library_path(file: &str) -> std::path::PathBuf {
     );
 }
 
+/// The dlopen handle of the FMU library `file` next to the test binary.
+pub fn open_library(file: &str) -> *mut c_void {
+    let path = CString::new(library_path(file).to_str().unwrap()).unwrap();
+    let lib = unsafe { libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+    assert!(!lib.is_null(), "dlopen failed");
+    lib
+}
+
 /// The test binary's one FMU library `file` (e.g. `libhelical_gear_rotor.so`), loaded once.
 pub fn load_api(file: &str) -> &'static Api {
     static API: OnceLock<Api> = OnceLock::new();
-    API.get_or_init(|| {
-        let path = CString::new(library_path(file).to_str().unwrap()).unwrap();
-        let lib = unsafe { libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-        assert!(!lib.is_null(), "dlopen failed");
-        unsafe { Api::load(lib) }
-    })
+    API.get_or_init(|| unsafe { Api::load(open_library(file)) })
 }
 
 pub use helical_gear_rotor::fmi::master::LogSink as Sink;

@@ -5,6 +5,7 @@
 #![allow(dead_code, unused_imports)]
 
 #[path = "../abi_support/mod.rs"]
+#[macro_use]
 mod abi_support;
 pub use abi_support::*;
 pub use helical_gear_rotor::fmi::types::*;
@@ -161,4 +162,30 @@ pub fn set_str(f: &Fmu, vr: u32, s: &str) -> fmi2Status {
     let s = CString::new(s).unwrap();
     let p = [s.as_ptr()];
     unsafe { (api().fmi2SetString)(f.c, &vr, 1, p.as_ptr()) }
+}
+
+/// The number of random call sequences per property test: `HGR_SEQUENCES` when set, else
+/// `default` (`tests/call_sequences.rs`, `tests/fmi3_call_sequences.rs`).
+pub fn sequence_count(default: u32) -> u32 {
+    std::env::var("HGR_SEQUENCES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+/// A proptest runner of [`sequence_count`]`(default)` cases from a fixed seed (every run
+/// draws the same sequences), without failure persistence files.
+pub fn seeded_runner(seed: u8, default: u32) -> proptest::test_runner::TestRunner {
+    let config = proptest::test_runner::Config {
+        cases: sequence_count(default),
+        failure_persistence: None,
+        ..proptest::test_runner::Config::default()
+    };
+    proptest::test_runner::TestRunner::new_with_rng(
+        config,
+        proptest::test_runner::TestRng::from_seed(
+            proptest::test_runner::RngAlgorithm::ChaCha,
+            &[seed; 32],
+        ),
+    )
 }

@@ -2,10 +2,18 @@
 //! `tests/fmi3_call_sequences.rs`): the cdylib's 75 `fmi3*` symbols (every function of
 //! `fmi3Functions.h`, FMI 3.0.2) resolved with dlopen/dlsym as an importer does, a
 //! per-instance log sink for the (non-variadic) `fmi3LogMessageCallback`, and instances
-//! of this package's FMU. The FMI 2.0 loader (`tests/abi_support`) is left as it is: the
-//! DC motor package includes it by `#[path]`. Not a test target itself (a subdirectory).
+//! of this package's FMU. The symbol table and the dlopen are `tests/abi_support`'s, the
+//! FMI 2.0 loader's. Not a test target itself (a subdirectory).
 
 #![allow(dead_code, non_snake_case, unused_imports, clippy::type_complexity)]
+
+/// The FMI 2.0 helpers (`tests/support`, with the shared loader `tests/abi_support`), for
+/// the tests that compare the two interfaces of the library.
+#[path = "../support/mod.rs"]
+#[macro_use]
+pub mod support;
+use support::open_library;
+pub use support::{seeded_runner, sequence_count};
 
 pub use helical_gear_rotor::fmi3::types::*;
 pub use helical_gear_rotor::rotor_fmu::variables::*;
@@ -18,34 +26,9 @@ pub type I = fmi3Instance;
 pub type Vr = *const fmi3ValueReference;
 type Env = fmi3InstanceEnvironment;
 
-macro_rules! fmu_api3 {
-    ($($name:ident : $ty:ty),* $(,)?) => {
-        /// The FMI 3.0 functions of the library, each checked present at load.
-        pub struct Api3 { $(pub $name: $ty,)* }
-        impl Api3 {
-            /// Every symbol, resolved from `lib` (a dlopen handle).
-            ///
-            /// # Safety
-            /// `lib` exports these symbols with exactly these C signatures.
-            unsafe fn load(lib: *mut c_void) -> Api3 {
-                unsafe {
-                    Api3 { $($name: {
-                        let sym = CString::new(stringify!($name)).unwrap();
-                        let p = libc::dlsym(lib, sym.as_ptr());
-                        assert!(!p.is_null(), "symbol {} missing", stringify!($name));
-                        std::mem::transmute::<*mut c_void, $ty>(p)
-                    },)* }
-                }
-            }
-            /// How many symbols the table resolves.
-            pub const COUNT: usize = [$(stringify!($name)),*].len();
-        }
-    };
-}
-
 // The signatures of fmi3FunctionTypes.h (v3.0.2); fmi3Boolean and fmi3Clock are C `bool`
 // (one byte), `size_t` is usize.
-fmu_api3! {
+fmu_api!(Api3 {
     fmi3GetVersion: unsafe extern "C" fn() -> fmi3String,
     fmi3SetDebugLogging: unsafe extern "C" fn(I, fmi3Boolean, usize, *const fmi3String) -> fmi3Status,
     fmi3InstantiateModelExchange: unsafe extern "C" fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, Env, fmi3LogMessageCallback) -> I,
@@ -121,34 +104,12 @@ fmu_api3! {
     fmi3GetOutputDerivatives: unsafe extern "C" fn(I, Vr, usize, *const i32, *mut f64, usize) -> fmi3Status,
     fmi3DoStep: unsafe extern "C" fn(I, f64, f64, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut f64) -> fmi3Status,
     fmi3ActivateModelPartition: unsafe extern "C" fn(I, fmi3ValueReference, f64) -> fmi3Status,
-}
-
-/// The library next to the test binary (`cargo test` builds the cdylib in deps/).
-pub fn library_path(file: &str) -> std::path::PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    for dir in [deps, deps.parent().unwrap()] {
-        let p = dir.join(file);
-        if p.exists() {
-            return p;
-        }
-    }
-    panic!(
-        "{file} not found next to {}; `cargo test` builds it (crate-type cdylib)",
-        exe.display()
-    );
-}
+});
 
 /// This package's FMU library with its FMI 3.0 table, loaded once.
 pub fn api3() -> &'static Api3 {
     static API: OnceLock<Api3> = OnceLock::new();
-    API.get_or_init(|| {
-        let path = library_path("libhelical_gear_rotor.so");
-        let path = CString::new(path.to_str().unwrap()).unwrap();
-        let lib = unsafe { libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-        assert!(!lib.is_null(), "dlopen failed");
-        unsafe { Api3::load(lib) }
-    })
+    API.get_or_init(|| unsafe { Api3::load(open_library("libhelical_gear_rotor.so")) })
 }
 
 /// One logged line: status, category (`None` for a NULL category), message.
