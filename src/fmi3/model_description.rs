@@ -84,13 +84,23 @@ impl Element {
     /// Refuses any child element (`what` names the element in the message).
     fn check_no_children(&self, what: &str) -> Result<(), String> {
         match self.children.first() {
-            Some(c) => Err(format!(
-                "{what}: element <{}> has no FMI 3.0 translation here",
-                c.name
-            )),
+            Some(c) => Err(untranslated(what, &c.name)),
             None => Ok(()),
         }
     }
+
+    /// The children, each of which must be a `<name>` element (`what` names this one).
+    fn children_named(&self, what: &str, name: &str) -> Result<&[Element], String> {
+        match self.children.iter().find(|c| c.name != name) {
+            Some(c) => Err(untranslated(what, &c.name)),
+            None => Ok(&self.children),
+        }
+    }
+}
+
+/// The refusal of a child `<element>` of the element `what` names.
+fn untranslated(what: &str, element: &str) -> String {
+    format!("{what}: element <{element}> has no FMI 3.0 translation here")
 }
 
 fn element(e: &BytesStart) -> Result<Element, String> {
@@ -235,11 +245,7 @@ pub fn from_fmi2(xml2: &str, instantiation_token: &str) -> Result<String, String
                     "ModelExchange: only Co-Simulation is translated (remove the element)".into(),
                 );
             }
-            other => {
-                return Err(format!(
-                    "fmiModelDescription: element <{other}> has no FMI 3.0 translation here"
-                ));
-            }
+            other => return Err(untranslated("fmiModelDescription", other)),
         }
         if root.children.iter().filter(|d| d.name == c.name).count() > 1 {
             return Err(format!("fmiModelDescription: <{}> appears twice", c.name));
@@ -343,13 +349,7 @@ fn co_simulation(cs: &Element) -> Result<Element, String> {
 fn unit_definitions(u: &Element) -> Result<Element, String> {
     u.check_attrs("UnitDefinitions", &[])?;
     let mut out = Element::new("UnitDefinitions");
-    for unit in &u.children {
-        if unit.name != "Unit" {
-            return Err(format!(
-                "UnitDefinitions: element <{}> has no FMI 3.0 translation here",
-                unit.name
-            ));
-        }
+    for unit in u.children_named("UnitDefinitions", "Unit")? {
         let name = unit
             .attr("name")
             .ok_or("UnitDefinitions: Unit without name")?;
@@ -363,11 +363,7 @@ fn unit_definitions(u: &Element) -> Result<Element, String> {
                     "kg", "m", "s", "A", "K", "mol", "cd", "rad", "factor", "offset",
                 ],
                 "DisplayUnit" => &["name", "factor", "offset"],
-                other => {
-                    return Err(format!(
-                        "{what}: element <{other}> has no FMI 3.0 translation here"
-                    ));
-                }
+                other => return Err(untranslated(&what, other)),
             };
             let what = format!("{what}/{}", c.name);
             c.check_attrs(&what, allowed)?;
@@ -440,48 +436,29 @@ fn only_child<'a>(e: &'a Element, what: &str) -> Result<&'a Element, String> {
     match e.children.as_slice() {
         [c] => Ok(c),
         [] => Err(format!("{what}: no type element")),
-        [_, c, ..] => Err(format!(
-            "{what}: element <{}> has no FMI 3.0 translation here",
-            c.name
-        )),
+        [_, c, ..] => Err(untranslated(what, &c.name)),
     }
 }
 
 fn type_definitions(t: &Element) -> Result<Element, String> {
     t.check_attrs("TypeDefinitions", &[])?;
     let mut out = Element::new("TypeDefinitions");
-    for st in &t.children {
-        if st.name != "SimpleType" {
-            return Err(format!(
-                "TypeDefinitions: element <{}> has no FMI 3.0 translation here",
-                st.name
-            ));
-        }
+    for st in t.children_named("TypeDefinitions", "SimpleType")? {
         let name = st
             .attr("name")
             .ok_or("TypeDefinitions: SimpleType without name")?;
         let what = format!("SimpleType {name:?}");
         st.check_attrs(&what, &["name", "description"])?;
         let ty = only_child(st, &what)?;
-        let (name3, allowed) = type_attrs(&ty.name, true).ok_or_else(|| {
-            format!(
-                "{what}: element <{}> has no FMI 3.0 translation here",
-                ty.name
-            )
-        })?;
+        let (name3, allowed) =
+            type_attrs(&ty.name, true).ok_or_else(|| untranslated(&what, &ty.name))?;
         let what = format!("{what}/{}", ty.name);
         ty.check_attrs(&what, allowed)?;
         let mut e = Element::new(name3);
         e.copy_from(st, &["name", "description"]);
         e.copy_from(ty, allowed);
         if ty.name == "Enumeration" {
-            for item in &ty.children {
-                if item.name != "Item" {
-                    return Err(format!(
-                        "{what}: element <{}> has no FMI 3.0 translation here",
-                        item.name
-                    ));
-                }
+            for item in ty.children_named(&what, "Item")? {
                 item.check_attrs(&what, &["name", "value", "description"])?;
                 item.check_no_children(&what)?;
                 let mut i = Element::new("Item");
@@ -499,13 +476,7 @@ fn type_definitions(t: &Element) -> Result<Element, String> {
 fn log_categories(l: &Element) -> Result<Element, String> {
     l.check_attrs("LogCategories", &[])?;
     let mut out = Element::new("LogCategories");
-    for c in &l.children {
-        if c.name != "Category" {
-            return Err(format!(
-                "LogCategories: element <{}> has no FMI 3.0 translation here",
-                c.name
-            ));
-        }
+    for c in l.children_named("LogCategories", "Category")? {
         c.check_attrs("LogCategories/Category", &["name", "description"])?;
         c.check_no_children("LogCategories/Category")?;
         let mut e = Element::new("Category");
@@ -539,13 +510,7 @@ fn model_variables(mv: &Element) -> Result<(Element, Vec<u32>), String> {
     let mut vrs = Vec::with_capacity(mv.children.len());
     let mut by_vr: HashMap<u32, &str> = HashMap::new();
     let mut independent: Vec<&str> = Vec::new();
-    for sv in &mv.children {
-        if sv.name != "ScalarVariable" {
-            return Err(format!(
-                "ModelVariables: element <{}> has no FMI 3.0 translation here",
-                sv.name
-            ));
-        }
+    for sv in mv.children_named("ModelVariables", "ScalarVariable")? {
         let name = sv
             .attr("name")
             .ok_or("ModelVariables: ScalarVariable without name")?;
@@ -600,12 +565,8 @@ fn scalar_variable(sv: &Element, vrs: &[u32]) -> Result<Element, String> {
     let what = format!("ScalarVariable {:?}", sv.attr("name").unwrap_or_default());
     sv.check_attrs(&what, &COMMON)?;
     let ty = only_child(sv, &what)?;
-    let (name3, allowed) = type_attrs(&ty.name, false).ok_or_else(|| {
-        format!(
-            "{what}: element <{}> has no FMI 3.0 translation here",
-            ty.name
-        )
-    })?;
+    let (name3, allowed) =
+        type_attrs(&ty.name, false).ok_or_else(|| untranslated(&what, &ty.name))?;
     let what = format!("{what}/{}", ty.name);
     ty.check_attrs(&what, allowed)?;
     ty.check_no_children(&what)?;
@@ -646,10 +607,7 @@ fn model_structure(ms: &Element, vrs: &[u32]) -> Result<Element, String> {
     ];
     for list in &ms.children {
         let Some((_, name3, out)) = lists.iter_mut().find(|(n, _, _)| *n == list.name) else {
-            return Err(format!(
-                "ModelStructure: element <{}> has no FMI 3.0 translation here",
-                list.name
-            ));
+            return Err(untranslated("ModelStructure", &list.name));
         };
         if !out.is_empty() {
             return Err(format!("ModelStructure: <{}> appears twice", list.name));
