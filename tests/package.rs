@@ -296,7 +296,7 @@ fn fmi3_names_follow_the_2_0_ones() {
     );
     let tuples: Vec<_> = PLATFORMS
         .iter()
-        .map(|(p, _)| (*p, platform_tuples(p)))
+        .map(|(p, _, _)| (*p, platform_tuples(p)))
         .collect();
     assert_eq!(
         tuples,

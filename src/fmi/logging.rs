@@ -1,7 +1,7 @@
 //! The master's logger, wrapped, with the FMU's log categories. FMI 2.0's variadic logger
 //! is always called with a `"%s"` format and the message as the single vararg, so no user
 //! text is ever interpreted as a format string; FMI 3.0's `fmi3LogMessageCallback` is a
-//! [`LogSink`] of `crate::fmi3`.
+//! [`LogCallback`] of `crate::fmi3`.
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2LoggerFn, fmi2Status};
 use super::variables::ModelInfo;
@@ -43,12 +43,12 @@ pub fn c_string(s: &str) -> CString {
 }
 
 /// Where an enabled message goes: the master's callback of one ABI.
-pub trait LogSink: Send {
+pub trait LogCallback: Send {
     fn write(&self, status: fmi2Status, category: &CStr, message: &CStr);
 }
 
 /// The FMI 2.0 logger of `fmi2CallbackFunctions`.
-struct Fmi2Sink {
+struct Fmi2Callback {
     callback: fmi2LoggerFn,
     env: fmi2ComponentEnvironment,
     instance_name: CString,
@@ -57,9 +57,9 @@ struct Fmi2Sink {
 // SAFETY: the environment pointer is the master's opaque cookie, handed back to its own
 // logger; FMI allows calling an instance from any thread as long as calls are not
 // concurrent, which is the master's obligation.
-unsafe impl Send for Fmi2Sink {}
+unsafe impl Send for Fmi2Callback {}
 
-impl LogSink for Fmi2Sink {
+impl LogCallback for Fmi2Callback {
     fn write(&self, status: fmi2Status, category: &CStr, message: &CStr) {
         // SAFETY: the logger is the master's function; every pointer passed lives until
         // the call returns. The format is the constant "%s" and the single vararg is a
@@ -79,7 +79,7 @@ impl LogSink for Fmi2Sink {
 
 pub struct Logger {
     /// `None`: the master gave no logger (FMI 3.0 allows it); nothing is written.
-    sink: Option<Box<dyn LogSink>>,
+    callback: Option<Box<dyn LogCallback>>,
     /// The FMU's `LogCategories` (`ModelInfo::log_categories`).
     categories: &'static [&'static str],
     /// One flag per entry of `categories`.
@@ -97,19 +97,19 @@ impl Logger {
         logging_on: bool,
         categories: &'static [&'static str],
     ) -> Self {
-        let sink = callback.map(|callback| {
-            Box::new(Fmi2Sink {
+        let fmi2 = callback.map(|callback| {
+            Box::new(Fmi2Callback {
                 callback,
                 env,
                 instance_name: c_string(instance_name),
-            }) as Box<dyn LogSink>
+            }) as Box<dyn LogCallback>
         });
-        Self::with_sink(sink, logging_on, categories)
+        Self::with_callback(fmi2, logging_on, categories)
     }
 
-    /// A logger writing to `sink`, with the category policy of [`Logger::new`].
-    pub fn with_sink(
-        sink: Option<Box<dyn LogSink>>,
+    /// A logger writing to `callback`, with the category policy of [`Logger::new`].
+    pub fn with_callback(
+        callback: Option<Box<dyn LogCallback>>,
         logging_on: bool,
         categories: &'static [&'static str],
     ) -> Self {
@@ -118,7 +118,7 @@ impl Logger {
             .map(|c| logging_on || [LOG_WARNING, LOG_DISCARD, LOG_ERROR, LOG_FATAL].contains(c))
             .collect();
         Self {
-            sink,
+            callback,
             categories,
             enabled,
         }
@@ -160,8 +160,10 @@ impl Logger {
         if !self.is_enabled(category) {
             return;
         }
-        let Some(sink) = &self.sink else { return };
-        sink.write(status, &c_string(category), &c_string(message));
+        let Some(callback) = &self.callback else {
+            return;
+        };
+        callback.write(status, &c_string(category), &c_string(message));
     }
 }
 

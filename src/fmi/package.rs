@@ -14,7 +14,7 @@
 //! `--fmi3` writes the FMI 3.0 FMU instead (the same cdylib exports `fmi2*` and `fmi3*`),
 //! by default `<stem>-fmi3.fmu` beside the 2.0 default: `modelDescription.xml` translated
 //! from the 2.0 one ([`crate::fmi3::model_description::from_fmi2`], instantiationToken =
-//! the guid); the binaries under the FMI 3.0 platform tuples of [`PLATFORM_TUPLES`]
+//! the guid); the binaries under the FMI 3.0 platform tuples of [`PLATFORMS`]
 //! (`--binary` keeps the 2.0 names; darwin64, a universal dylib, goes to both
 //! `x86_64-darwin` and `aarch64-darwin`); `terminalsAndIcons/terminalsAndIcons.xml` when
 //! the package has `modelDescription/terminalsAndIcons.xml`; resources and documentation as
@@ -40,32 +40,24 @@ pub struct PackageSpec<'a> {
     pub description_html: &'a str,
 }
 
-/// The FMI 2.0 platform folders a binary may go to, with the extension its file must have.
-pub const PLATFORMS: [(&str, &str); 5] = [
-    ("linux64", "so"),
-    ("linux32", "so"),
-    ("win64", "dll"),
-    ("win32", "dll"),
-    ("darwin64", "dylib"),
+/// The platforms a binary may be built for: its FMI 2.0 folder, the extension its file must
+/// have, and its FMI 3.0 folders (the platform tuples of FMI 3.0.2, section 2.5 "FMU
+/// Distribution"; darwin64 is the universal x86_64 + arm64 dylib of
+/// `.github/workflows/platforms.yml`, so it serves both Apple tuples).
+pub const PLATFORMS: [(&str, &str, &[&str]); 5] = [
+    ("linux64", "so", &["x86_64-linux"]),
+    ("linux32", "so", &["x86-linux"]),
+    ("win64", "dll", &["x86_64-windows"]),
+    ("win32", "dll", &["x86-windows"]),
+    ("darwin64", "dylib", &["x86_64-darwin", "aarch64-darwin"]),
 ];
 
-/// The FMI 3.0 platform tuples (FMI 3.0.2, section 2.5 "FMU Distribution") each FMI 2.0
-/// platform's binary goes to in a 3.0 FMU; darwin64 is the universal (x86_64 + arm64) dylib
-/// of `.github/workflows/platforms.yml`.
-pub const PLATFORM_TUPLES: [(&str, &[&str]); 5] = [
-    ("linux64", &["x86_64-linux"]),
-    ("linux32", &["x86-linux"]),
-    ("win64", &["x86_64-windows"]),
-    ("win32", &["x86-windows"]),
-    ("darwin64", &["x86_64-darwin", "aarch64-darwin"]),
-];
-
-/// The FMI 3.0 binary folders of the FMI 2.0 platform `platform` ([`PLATFORM_TUPLES`]).
+/// The FMI 3.0 binary folders of the FMI 2.0 platform `platform` ([`PLATFORMS`]).
 pub fn platform_tuples(platform: &str) -> &'static [&'static str] {
-    PLATFORM_TUPLES
+    PLATFORMS
         .iter()
-        .find(|(p, _)| *p == platform)
-        .map_or(&[], |(_, t)| t)
+        .find(|(p, _, _)| *p == platform)
+        .map_or(&[], |(_, _, t)| t)
 }
 
 /// `<stem>-fmi3.fmu` beside the 2.0 default `default_out` (`target/fmu/X.fmu` →
@@ -81,8 +73,8 @@ pub fn fmi3_default_out(default_out: &Path) -> PathBuf {
 /// Checks that `path` exists and has the extension of `platform`; returns the platform's
 /// `(folder, extension)`.
 pub fn check_binary(platform: &str, path: &Path) -> Result<(&'static str, &'static str), String> {
-    let Some(&(folder, ext)) = PLATFORMS.iter().find(|(p, _)| *p == platform) else {
-        let names: Vec<_> = PLATFORMS.iter().map(|(p, _)| *p).collect();
+    let Some(&(folder, ext, _)) = PLATFORMS.iter().find(|(p, _, _)| *p == platform) else {
+        let names: Vec<_> = PLATFORMS.iter().map(|(p, _, _)| *p).collect();
         return Err(format!(
             "unknown platform {platform:?} (known: {})",
             names.join(", ")
@@ -195,7 +187,7 @@ pub fn run(spec: &PackageSpec<'_>) {
             vec![("linux64", "so", lib)]
         }
     };
-    extra.sort_by_key(|(p, _, _)| PLATFORMS.iter().position(|(q, _)| q == p));
+    extra.sort_by_key(|(p, _, _)| PLATFORMS.iter().position(|(q, _, _)| q == p));
     binaries.extend(extra);
     let out = out.unwrap_or_else(|| {
         if fmi3 {

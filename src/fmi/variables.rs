@@ -14,6 +14,16 @@ pub enum VarType {
 }
 
 impl VarType {
+    /// The type's name in FMI 3.0 (the variable element of the 3.0 modelDescription).
+    pub fn fmi3_name(self) -> &'static str {
+        match self {
+            VarType::Real => "Float64",
+            VarType::Integer => "Int32",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+        }
+    }
+
     /// The type's name in FMI 2.0 and, where it differs, in FMI 3.0, for messages of the
     /// layer both ABIs share.
     pub fn label(self) -> &'static str {

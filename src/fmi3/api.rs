@@ -17,7 +17,7 @@
 //! threads at once.
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use super::logging::Fmi3Sink;
+use super::logging::Fmi3Callback;
 use super::state_machine::Fmi3Fn;
 use super::types::*;
 use crate::fmi::api as fmi2api;
@@ -26,11 +26,10 @@ use crate::fmi::boundary::{
 };
 use crate::fmi::error::{FmiError, FmiResult};
 use crate::fmi::instance::Instance;
-use crate::fmi::logging::{LogSink, Logger};
+use crate::fmi::logging::{LogCallback, Logger};
 use crate::fmi::model::FmuModel;
 use crate::fmi::state_machine::FmiFunction;
 use crate::fmi::types::fmi2Status;
-use crate::fmi::variables::VarType;
 use std::path::PathBuf;
 
 const OK: FmiResult = Ok(fmi2Status::fmi2OK);
@@ -44,8 +43,9 @@ fn logger<M: FmuModel>(
     log_message: fmi3LogMessageCallback,
     logging_on: fmi3Boolean,
 ) -> Logger {
-    let sink = log_message.map(|callback| Box::new(Fmi3Sink { callback, env }) as Box<dyn LogSink>);
-    Logger::with_sink(sink, logging_on != fmi3False, M::INFO.log_categories)
+    let fmi3 = log_message
+        .map(|callback| Box::new(Fmi3Callback { callback, env }) as Box<dyn LogCallback>);
+    Logger::with_callback(fmi3, logging_on != fmi3False, M::INFO.log_categories)
 }
 
 pub unsafe fn instantiate_co_simulation<M: FmuModel>(
@@ -228,16 +228,6 @@ fn check_n_values(n_value_references: usize, n_values: usize) -> Result<(), FmiE
     Ok(())
 }
 
-/// The FMI 3.0 name of a variable type of the shared table.
-fn type_name(ty: VarType) -> &'static str {
-    match ty {
-        VarType::Real => "Float64",
-        VarType::Integer => "Int32",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
-    }
-}
-
 /// A get or set of a type no variable has: empty requests succeed; otherwise the first
 /// value reference is named with its real type (or as unknown).
 fn absent_type<M: FmuModel>(vrs: &[u32], ty: &str) -> FmiResult {
@@ -246,7 +236,7 @@ fn absent_type<M: FmuModel>(vrs: &[u32], ty: &str) -> FmiResult {
         Some(v) => format!(
             "{} (vr {vr}) is {}, not {ty} (this FMU has no {ty} variables)",
             v.name,
-            type_name(v.ty)
+            v.ty.fmi3_name()
         ),
         None => format!("value reference {vr} does not exist in this FMU"),
     }))

@@ -1,23 +1,23 @@
-//! The FMI 3.0 `fmi3LogMessageCallback` as a [`LogSink`] of the shared logger: the same
+//! The FMI 3.0 `fmi3LogMessageCallback` as a [`LogCallback`] of the shared logger: the same
 //! categories and the same policy as FMI 2.0 (status messages on from the start, as the
 //! Reference FMUs do, so a failed call always explains itself; events and calls follow
 //! `loggingOn`).
 
 use super::types::{fmi3InstanceEnvironment, fmi3LogMessageFn, fmi3Status};
-use crate::fmi::logging::LogSink;
+use crate::fmi::logging::LogCallback;
 use crate::fmi::types::fmi2Status;
 use std::ffi::CStr;
 
-pub struct Fmi3Sink {
+pub struct Fmi3Callback {
     pub callback: fmi3LogMessageFn,
     pub env: fmi3InstanceEnvironment,
 }
 
 // SAFETY: the environment pointer is the importer's opaque cookie, handed back to its own
 // callback; calls on one instance are never concurrent (the importer's FMI obligation).
-unsafe impl Send for Fmi3Sink {}
+unsafe impl Send for Fmi3Callback {}
 
-impl LogSink for Fmi3Sink {
+impl LogCallback for Fmi3Callback {
     fn write(&self, status: fmi2Status, category: &CStr, message: &CStr) {
         // SAFETY: the importer's function, with pointers that live until it returns.
         unsafe {

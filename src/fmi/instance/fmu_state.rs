@@ -49,7 +49,7 @@ impl<M: FmuModel> Instance<M> {
             }
         };
         // FMI 3.0 enters Terminated on any error, also before a model exists.
-        if matches!(mode, Mode::StepComplete) && s.model.is_none() {
+        if mode == Mode::StepComplete && s.model.is_none() {
             return Err(FmiError::error(format!(
                 "the FMU state claims state {mode:?} but holds no model state"
             )));
