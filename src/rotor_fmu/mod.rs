@@ -413,7 +413,6 @@ impl RotorFmu {
         self.outputs.get_or_insert_with(|| self.sim.outputs())
     }
 
-    /// σH of the current state's tooth force \[Pa\] (0 without a gear pair).
     /// `modal.zeta1` … `modal.zeta10`: the damped modes' ratios at the start speed (0 past
     /// the modes there are, or where the damped analysis refuses the model).
     fn damping_ratios(&mut self) -> [f64; MODAL_COUNT] {
@@ -427,6 +426,7 @@ impl RotorFmu {
         })
     }
 
+    /// σH of the current state's tooth force \[Pa\] (0 without a gear pair).
     fn contact_stress(&mut self) -> f64 {
         let force = self.outputs().mesh_force;
         match (&self.contact, self.sim.mesh()) {
