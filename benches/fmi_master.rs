@@ -27,11 +27,9 @@
 
 #![allow(non_snake_case)]
 
-#[path = "../tests/abi_support/mod.rs"]
-mod abi_support;
-
-use abi_support::*;
-use helical_gear_rotor::fmi::types::*;
+use fmi_export::fmi2::types::fmi2Status::*;
+use fmi_export::fmi2::types::*;
+use fmi_testkit::fmi2::{Api, C, LogSink as Sink, callbacks};
 use helical_gear_rotor::rotor_fmu::variables::{
     Causality, GUID, VARIABLES, VR_SHAFT_ELEMENTS, VR_SOLVER_DT, VR_SOLVER_REDUCTION,
 };
@@ -114,9 +112,9 @@ struct Fmu {
 
 impl Fmu {
     fn new(case: Case) -> Fmu {
-        let api = load_api("libhelical_gear_rotor.so");
+        let api = fmi_testkit::fmi2::api(&fmi_testkit::cdylib_file_name("helical_gear_rotor"));
         let sink = Arc::new(Sink::default());
-        let cbs = callbacks(&sink);
+        let cbs = callbacks(Some(&sink));
         let guid = std::ffi::CString::new(GUID).unwrap();
         unsafe {
             let c = (api.fmi2Instantiate)(

@@ -1,7 +1,8 @@
 //! Helical-gear rotor–bearing dynamics (Huang et al., *Symmetry* 18 (2026) 624): two
 //! parallel shafts of 6-DOF Timoshenko elements, gear disks, anisotropic bearings, a
 //! helical mesh with time-varying stiffness, eccentric masses, Newmark-β time integration
-//! and dynamic stress, as a library and as an FMI 2.0 Co-Simulation FMU.
+//! and dynamic stress, as a library and as an FMI 2.0 and FMI 3.0 Co-Simulation FMU (one
+//! cdylib behind both).
 //!
 //! ```no_run
 //! use helical_gear_rotor::{RotorSpec, Simulation, SimulationOptions};
@@ -20,17 +21,13 @@
 //! - [`gear`]: tooth geometry, mesh stiffness, the mesh coupling, the eccentric masses;
 //! - [`strength`]: strength criteria, section stresses, stresses along the shafts;
 //! - [`solver`] and [`simulation`]: the time integration;
-//! - [`fmi`], the generic FMI 2.0 layer, and [`rotor_fmu`], the adapter that alone knows
-//!   both the FMU's variable names and the physics (feature `fmi`, default;
-//!   `--no-default-features` builds the physics alone).
+//! - [`rotor_fmu`], the adapter that alone knows both the FMU's variable names and the
+//!   physics, on the generic FMI runtime `fmi-export` (the workspace's `crates/`; feature
+//!   `fmi`, default; `--no-default-features` builds the physics alone).
 
 pub mod checks;
 pub mod dof;
 pub mod error;
-#[cfg(feature = "fmi")]
-pub mod fmi;
-#[cfg(feature = "fmi")]
-pub mod fmi3;
 pub mod gear;
 #[cfg(feature = "fmi")]
 pub mod rotor_fmu;

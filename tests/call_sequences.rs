@@ -5,11 +5,10 @@
 //! table, outputs are always finite, and the time follows the successful steps.
 //!
 //! The oracle below is written from the standard (FMI 2.0.4, §4.2.4, table "state machine
-//! of calling sequence from master to slave"), independently of `src/fmi/state_machine.rs`:
+//! of calling sequence from master to slave"), independently of `crates/fmi-export/src/fmi2/state_machine.rs`:
 //! a call in a state where the table has no cross must return fmi2Error and change nothing.
 //! `HGR_SEQUENCES` sets the number of sequences per test (default 5,000; two tests).
 
-#![cfg(feature = "fmi")]
 #![allow(non_upper_case_globals, clippy::type_complexity)]
 
 mod support;

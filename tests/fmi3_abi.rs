@@ -11,7 +11,6 @@
 //!
 //! The random call sequences against a state-machine oracle are `tests/fmi3_call_sequences.rs`.
 
-#![cfg(feature = "fmi")]
 #![allow(non_snake_case, non_upper_case_globals, clippy::type_complexity)]
 
 mod support3;
@@ -964,7 +963,7 @@ fn free_instance_of_null_is_a_no_op() {
     }
 }
 
-/// The layer's documented policy (src/fmi/logging.rs, as the Reference FMUs do): status
+/// The layer's documented policy (crates/fmi-export/src/logging.rs, as the Reference FMUs do): status
 /// messages (warning, discard, error, fatal) are on from the start, so a failed call
 /// always explains itself, even with loggingOn = false; logEvents and logCalls follow
 /// loggingOn. (FMI 3.0.2 §2.3.1 reads "if loggingOn = fmi3False, then any logging is

@@ -11,7 +11,7 @@
 //! Written from the FMI 3.0.2 text (its sections "State Machine and Semantics" of the
 //! common concepts, "State Machine for Co-Simulation" and "Status Returned by Functions"),
 //! independently of
-//! `src/fmi3/state_machine.rs`. This FMU has `hasEventMode = false` (eventModeUsed is
+//! `crates/fmi-export/src/fmi3/state_machine.rs`. This FMU has `hasEventMode = false` (eventModeUsed is
 //! refused), no structural parameters, no clocks and no intermediate update, so its states
 //! are Instantiated, Initialization Mode, Step Mode and Terminated:
 //!
@@ -56,7 +56,6 @@
 //!
 //! `HGR_SEQUENCES` sets the number of sequences per test (default 4,000; two tests).
 
-#![cfg(feature = "fmi")]
 #![allow(non_upper_case_globals, clippy::type_complexity)]
 
 mod support3;

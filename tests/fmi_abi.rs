@@ -8,7 +8,6 @@
 //! outputs equal the library's own values (driving `Simulation` directly), parameter errors
 //! name the parameter, `model.config` files, failed steps.
 
-#![cfg(feature = "fmi")]
 #![allow(non_snake_case, non_upper_case_globals, clippy::type_complexity)]
 
 mod support;
@@ -514,7 +513,7 @@ fn garbage_truncated_and_foreign_states_are_refused() {
     let mut foreign = bytes.clone();
     foreign[17] = if foreign[17] == b'0' { b'1' } else { b'0' };
     let n = foreign.len() - 8;
-    let sum = helical_gear_rotor::fmi::snapshot::fnv1a_64(&foreign[..n]);
+    let sum = fmi_export::snapshot::fnv1a_64(&foreign[..n]);
     foreign[n..].copy_from_slice(&sum.to_le_bytes());
     assert_eq!(f.deserialize(&foreign), Err(fmi2Error));
     assert!(f.sink.contains("GUID"), "{}", f.sink.dump());

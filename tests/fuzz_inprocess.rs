@@ -6,8 +6,6 @@
 //! serialized states). `HGR_FUZZ_SCALE` scales the counts (default 40,000 mutated states, 3,000 mutated
 //! specifications).
 
-#![cfg(feature = "fmi")]
-
 #[path = "fuzz/targets.rs"]
 mod targets;
 

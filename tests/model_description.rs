@@ -3,12 +3,9 @@
 //! the interface names the project promises (docs/model.md#fmu-interface-conventions) must
 //! all be declared.
 
-#![cfg(feature = "fmi")]
-
-use helical_gear_rotor::fmi::{docs, guid};
+use fmi_build::guid;
 use helical_gear_rotor::rotor_fmu::variables::{
-    Causality, DOCS_INTRO, GUID, MODEL_IDENTIFIER, MODEL_INFO, VARIABLES, VarType, Variability,
-    XML_GUID, variable_by_name,
+    Causality, GUID, MODEL_IDENTIFIER, VARIABLES, VarType, Variability, XML_GUID, variable_by_name,
 };
 
 fn xml() -> String {
@@ -57,7 +54,9 @@ fn docs_variables_md_is_generated_from_the_xml() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/variables.md");
     let written = std::fs::read_to_string(path).unwrap_or_default();
     assert!(
-        written == docs::markdown(&MODEL_INFO, DOCS_INTRO),
+        written
+            == fmi_tools::variables_markdown(std::path::Path::new(env!("CARGO_MANIFEST_DIR")))
+                .unwrap(),
         "docs/variables.md is stale: run `bash fmu_scripts/regenerate.sh`"
     );
 }

@@ -1,4 +1,4 @@
-//! The FMI 3.0 modelDescription (`src/fmi3/model_description.rs`) of both FMUs against their
+//! The FMI 3.0 modelDescription (`fmi_tools::fmi3_model_description`) of both FMUs against their
 //! FMI 2.0 source, each re-read here with quick-xml independently of the converter: every
 //! variable keeps name, value reference, type, causality, variability, initial, unit,
 //! min/max/nominal, start and description, in order; the Output and InitialUnknown lists
@@ -7,10 +7,8 @@
 //! instantiationToken is the guid; and the terminals (`terminalsAndIcons.xml`) name
 //! variables of the XML with the causality, unit and member names their kind promises.
 
-#![cfg(feature = "fmi")]
-
-use helical_gear_rotor::fmi::guid;
-use helical_gear_rotor::fmi3::model_description::from_fmi2;
+use fmi_build::guid;
+use fmi_tools::fmi3_model_description::from_fmi2;
 use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
 use std::collections::BTreeMap;

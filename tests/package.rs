@@ -1,17 +1,16 @@
-//! The packager (`src/fmi/package.rs`) through the `package-fmu` binary, on dummy
-//! binaries: `--binary win64=… --binary darwin64=…` adds
+//! The packager (`fmi_tools::package`, the `fmi-tools package` command) on the rotor's
+//! package with dummy binaries, each holding the GUID as a real one does: `--binary win64=… --binary darwin64=…` adds
 //! `binaries/<platform>/<modelIdentifier>.<ext>` byte for byte and leaves every other entry
 //! as the package without them has it; bad `--binary` arguments are refused with a message;
 //! `--fmi3` writes the FMI 3.0 FMU: the converted modelDescription, the binaries under the
 //! 3.0 platform tuples (darwin64 under both x86_64-darwin and aarch64-darwin) and
 //! `terminalsAndIcons/terminalsAndIcons.xml`, the other entries as in the 2.0 FMU.
 
-#![cfg(feature = "fmi")]
-
 use std::collections::BTreeMap;
 use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+
+use helical_gear_rotor::rotor_fmu::variables::GUID;
 
 const ID: &str = "HelicalGearRotor";
 
@@ -26,10 +25,11 @@ impl TempDir {
         Self(dir)
     }
 
-    /// Writes `bytes` to `name` in the directory; returns its path.
+    /// Writes `bytes` and this build's GUID (which every binary of the FMU holds, and the
+    /// packager looks for) to `name` in the directory; returns its path.
     fn file(&self, name: &str, bytes: &[u8]) -> PathBuf {
         let p = self.0.join(name);
-        std::fs::write(&p, bytes).unwrap();
+        std::fs::write(&p, [bytes, GUID.as_bytes()].concat()).unwrap();
         p
     }
 }
@@ -40,11 +40,10 @@ impl Drop for TempDir {
     }
 }
 
-fn package(args: &[String]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_package-fmu"))
-        .args(args)
-        .output()
-        .unwrap()
+/// The packager run on this package's root with `args`: its summary line or its refusal.
+fn package(args: &[String]) -> Result<String, String> {
+    let root = ["--root".to_owned(), env!("CARGO_MANIFEST_DIR").to_owned()];
+    fmi_tools::package::run(&[&root[..], args].concat())
 }
 
 fn arg(s: impl AsRef<std::ffi::OsStr>) -> String {
@@ -78,7 +77,7 @@ fn extra_binaries_are_merged_byte_for_byte() {
 
     let base = ["--lib".into(), arg(&so), "--out".into()];
     let out = package(&[&base[..], &[arg(&plain)]].concat());
-    assert!(out.status.success(), "{out:?}");
+    assert!(out.is_ok(), "{out:?}");
     let out = package(
         &[
             &base[..],
@@ -92,9 +91,9 @@ fn extra_binaries_are_merged_byte_for_byte() {
         ]
         .concat(),
     );
-    assert!(out.status.success(), "{out:?}");
+    assert!(out.is_ok(), "{out:?}");
     assert!(
-        String::from_utf8_lossy(&out.stdout).contains("linux64, win64, darwin64"),
+        out.as_ref().unwrap().contains("linux64, win64, darwin64"),
         "{out:?}"
     );
 
@@ -183,18 +182,48 @@ fn bad_binary_arguments_are_refused() {
         for b in binaries {
             args.extend(["--binary".into(), b]);
         }
-        let out = package(&args);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert!(!out.status.success(), "{what}: accepted");
-        assert!(
-            stderr.contains(message),
-            "{what}: {stderr:?} lacks {message:?}"
-        );
+        let err = package(&args).expect_err(what);
+        assert!(err.contains(message), "{what}: {err:?} lacks {message:?}");
         assert!(!out_path.exists(), "{what}: wrote {}", out_path.display());
     }
-    let out = package(&["--binary".into()]);
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--binary needs a value"));
+    let err = package(&["--binary".into()]).unwrap_err();
+    assert!(err.contains("--binary needs a value"), "{err}");
+}
+
+/// A binary that does not hold the modelDescription's GUID was built from another one: the
+/// importer would refuse the FMU at instantiation, so the packager refuses it here.
+#[test]
+fn a_binary_of_another_build_is_refused() {
+    let dir = TempDir::new("foreign");
+    let so = dir.file("libhelical_gear_rotor.so", b"linux64");
+    let foreign = dir.0.join("helical_gear_rotor.dll");
+    std::fs::write(&foreign, b"MZ a build of another modelDescription").unwrap();
+    let foreign_so = dir.0.join("libother.so");
+    std::fs::write(&foreign_so, b"\x7fELF a build of another modelDescription").unwrap();
+    let out_path = dir.0.join("refused.fmu");
+    for args in [
+        vec![
+            "--lib".into(),
+            arg(&foreign_so),
+            "--out".into(),
+            arg(&out_path),
+        ],
+        vec![
+            "--lib".into(),
+            arg(&so),
+            "--out".into(),
+            arg(&out_path),
+            "--binary".into(),
+            format!("win64={}", arg(&foreign)),
+        ],
+    ] {
+        let err = package(&args).expect_err("a foreign binary");
+        assert!(
+            err.contains("does not hold this modelDescription's GUID") && err.contains(GUID),
+            "{err}"
+        );
+        assert!(!out_path.exists());
+    }
 }
 
 #[test]
@@ -218,7 +247,7 @@ fn fmi3_package_has_the_converted_description_and_the_platform_tuples() {
         ]
         .concat(),
     );
-    assert!(out.status.success(), "{out:?}");
+    assert!(out.is_ok(), "{out:?}");
     let out = package(
         &[
             &[
@@ -232,9 +261,10 @@ fn fmi3_package_has_the_converted_description_and_the_platform_tuples() {
         ]
         .concat(),
     );
-    assert!(out.status.success(), "{out:?}");
+    assert!(out.is_ok(), "{out:?}");
     assert!(
-        String::from_utf8_lossy(&out.stdout)
+        out.as_ref()
+            .unwrap()
             .contains("(FMI 3.0; x86_64-linux, x86_64-windows, x86_64-darwin, aarch64-darwin;"),
         "{out:?}"
     );
@@ -243,8 +273,8 @@ fn fmi3_package_has_the_converted_description_and_the_platform_tuples() {
     let three = entries(&fmu3);
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let xml2 = std::fs::read_to_string(root.join("modelDescription/modelDescription.xml")).unwrap();
-    let guid = helical_gear_rotor::rotor_fmu::variables::GUID;
-    let xml3 = helical_gear_rotor::fmi3::model_description::from_fmi2(&xml2, guid).unwrap();
+    let guid = GUID;
+    let xml3 = fmi_tools::fmi3_model_description::from_fmi2(&xml2, guid).unwrap();
     assert_eq!(three["modelDescription.xml"], xml3.as_bytes());
     assert!(xml3.contains(&format!("instantiationToken=\"{guid}\"")));
     assert_eq!(
@@ -289,7 +319,7 @@ fn fmi3_package_has_the_converted_description_and_the_platform_tuples() {
 
 #[test]
 fn fmi3_names_follow_the_2_0_ones() {
-    use helical_gear_rotor::fmi::package::{PLATFORMS, fmi3_default_out, platform_tuples};
+    use fmi_tools::package::{PLATFORMS, fmi3_default_out, platform_tuples};
     assert_eq!(
         fmi3_default_out(Path::new("target/fmu/HelicalGearRotor.fmu")),
         Path::new("target/fmu/HelicalGearRotor-fmi3.fmu")
@@ -320,9 +350,9 @@ fn fmi3_names_follow_the_2_0_ones() {
         "--binary".into(),
         format!("x86_64-windows={}", arg(&so)),
     ]);
-    assert!(!out.status.success());
     assert!(
-        String::from_utf8_lossy(&out.stderr).contains("unknown platform \"x86_64-windows\""),
+        out.as_ref()
+            .is_err_and(|e| e.contains("unknown platform \"x86_64-windows\"")),
         "--binary takes the 2.0 names: {out:?}"
     );
     assert!(!out_path.exists());

@@ -4,7 +4,6 @@
 //! refused huge steps, loading and unloading the library, and the instantiate → free cycles
 //! that `valgrind` checks for leaks (docs/fmu.md#guarantees).
 
-#![cfg(feature = "fmi")]
 #![allow(non_upper_case_globals, clippy::type_complexity)]
 
 mod support;
@@ -640,7 +639,8 @@ fn a_growing_mode_is_detected_and_reported_never_nan() {
 #[test]
 fn loading_and_unloading_the_library_repeatedly_is_safe() {
     let copy = std::env::temp_dir().join(format!("hgr_unload_{}.so", std::process::id()));
-    std::fs::copy(library_path("libhelical_gear_rotor.so"), &copy).unwrap();
+    let file = fmi_testkit::cdylib_file_name("helical_gear_rotor");
+    std::fs::copy(fmi_testkit::library_path(&file), &copy).unwrap();
     let path = CString::new(copy.to_str().unwrap()).unwrap();
     for cycle in 0..20 {
         unsafe {

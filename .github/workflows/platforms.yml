@@ -1,5 +1,5 @@
 # Builds the rotor's cdylib on Linux, Windows and macOS, merges the three into one
-# HelicalGearRotor.fmu and HelicalGearRotor-fmi3.fmu (package-fmu --binary, docs/fmu.md#platforms)
+# HelicalGearRotor.fmu and HelicalGearRotor-fmi3.fmu (fmi-tools package --binary, docs/fmu.md#platforms)
 # and runs the FMPy tests of tests/python/test_fmu.py against the 2.0 FMU, and a validation
 # and a short run of the 3.0 FMU, on each of the three systems.
 # UNTESTED: written without access to GitHub's hosted runners; the local CI is .ci/run,
@@ -39,13 +39,13 @@ jobs:
         if: matrix.os != 'macos-latest'
         shell: bash
         run: |
-          cargo build --release --lib
+          cargo build --release -p helical-gear-rotor --lib
           mkdir -p out && cp "target/release/${{ matrix.file }}" out/
       - name: Build the universal release cdylib
         if: matrix.os == 'macos-latest'
         run: |
-          cargo build --release --lib --target x86_64-apple-darwin
-          cargo build --release --lib --target aarch64-apple-darwin
+          cargo build --release -p helical-gear-rotor --lib --target x86_64-apple-darwin
+          cargo build --release -p helical-gear-rotor --lib --target aarch64-apple-darwin
           mkdir -p out
           lipo -create -output "out/${{ matrix.file }}" \
             "target/x86_64-apple-darwin/release/${{ matrix.file }}" \
@@ -69,7 +69,7 @@ jobs:
       - name: Package the three binaries into one FMU, FMI 2.0 and FMI 3.0
         run: |
           for fmi in "" -fmi3; do
-            cargo run --release --quiet --bin package-fmu -- ${fmi:+--fmi3} \
+            cargo run --release --quiet -p fmi-tools -- package ${fmi:+--fmi3} \
               --lib cdylibs/cdylib-linux64/libhelical_gear_rotor.so \
               --binary win64=cdylibs/cdylib-win64/helical_gear_rotor.dll \
               --binary darwin64=cdylibs/cdylib-darwin64/libhelical_gear_rotor.dylib \

@@ -1,4 +1,4 @@
-//! The adapter between the generic FMI layer ([`crate::fmi`]) and the rotor physics: the
+//! The adapter between the generic FMI layer (`fmi_export`) and the rotor physics: the
 //! only module that knows both the FMU's variable names (`VR_*`, generated from
 //! `modelDescription/modelDescription.xml`) and the library's types.
 //!
@@ -38,11 +38,11 @@ use params::{
 use variables::*;
 
 use crate::dof::global_dof;
-use crate::fmi::{BuildEnv, FmuModel, Inputs, ParameterValues, StepFailure};
 use crate::gear::root_stress::{BendingFactors, bending_safety, root_stress};
 use crate::gear::tooth_strength::{ContactFactors, LoadFactors, contact_stress};
 use crate::simulation::{Checkpoint, Inputs as SimInputs, Outputs, Simulation, StepError};
 use crate::strength::shaft::{ShaftStress, StressMaxima, StressOptions};
+use fmi_export::{BuildEnv, FmuModel, Inputs, ParameterValues, StepFailure};
 
 /// rpm → rad/s.
 const RPM: f64 = std::f64::consts::PI / 30.0;
@@ -115,10 +115,8 @@ pub struct RotorFmu {
 
 // The rotor's 34 `fmi2*` and 75 `fmi3*` C symbols of this package's cdylib: one library
 // behind HelicalGearRotor.fmu (2.0) and HelicalGearRotor-fmi3.fmu (3.0).
-#[cfg(feature = "rotor-exports")]
-crate::export_fmi2!(RotorFmu);
-#[cfg(feature = "rotor-exports")]
-crate::export_fmi3!(RotorFmu);
+fmi_export::export_fmi2!(RotorFmu);
+fmi_export::export_fmi3!(RotorFmu);
 
 impl FmuModel for RotorFmu {
     const INFO: &'static ModelInfo = &MODEL_INFO;
@@ -469,9 +467,9 @@ impl RotorFmu {
 mod tests {
     use super::state::STATE_HEADER;
     use super::*;
-    use crate::fmi::BuildEnv;
     use crate::gear::eccentric_mass::UnbalanceModel;
     use crate::gear::mesh_stiffness::MeshModel;
+    use fmi_export::BuildEnv;
 
     fn stepped_model() -> RotorFmu {
         let mut m = RotorFmu::build(
@@ -480,17 +478,17 @@ mod tests {
         )
         .unwrap();
         let items = [
-            crate::fmi::Input {
+            fmi_export::Input {
                 vr: VR_INPUT_TORQUE,
                 value: 130.0,
                 slope: 50.0,
             },
-            crate::fmi::Input {
+            fmi_export::Input {
                 vr: VR_INPUT_SPEED,
                 value: 10_000.0,
                 slope: 0.0,
             },
-            crate::fmi::Input {
+            fmi_export::Input {
                 vr: VR_LOAD_TORQUE,
                 value: 40.0,
                 slope: -20.0,
@@ -522,20 +520,20 @@ mod tests {
     fn rollback_returns_to_the_checkpoint_bit_identically() {
         for reduction in [0, 40] {
             let mut p = ParameterValues::from_start_values(&MODEL_INFO);
-            p.set(VR_SOLVER_REDUCTION, crate::fmi::Value::Integer(reduction));
+            p.set(VR_SOLVER_REDUCTION, fmi_export::Value::Integer(reduction));
             let mut m = RotorFmu::build(&p, &BuildEnv::default()).unwrap();
             let items = [
-                crate::fmi::Input {
+                fmi_export::Input {
                     vr: VR_INPUT_TORQUE,
                     value: 126.0,
                     slope: 0.0,
                 },
-                crate::fmi::Input {
+                fmi_export::Input {
                     vr: VR_INPUT_SPEED,
                     value: 10_000.0,
                     slope: 0.0,
                 },
-                crate::fmi::Input {
+                fmi_export::Input {
                     vr: VR_LOAD_TORQUE,
                     value: 0.0,
                     slope: 0.0,
@@ -582,7 +580,7 @@ mod tests {
 
     #[test]
     fn every_category_the_layer_uses_is_declared() {
-        let missing = crate::fmi::logging::undeclared_categories(&MODEL_INFO);
+        let missing = fmi_export::logging::undeclared_categories(&MODEL_INFO);
         assert!(
             missing.is_empty(),
             "modelDescription.xml must declare <Category name=...> for {missing:?}"
@@ -616,8 +614,8 @@ mod tests {
     #[test]
     fn unloaded_rotor_has_the_capped_safety_factor() {
         let mut p = ParameterValues::from_start_values(&MODEL_INFO);
-        p.set(VR_INPUT_TORQUE, crate::fmi::Value::Real(0.0));
-        p.set(VR_UNBALANCE_MODEL, crate::fmi::Value::Integer(0));
+        p.set(VR_INPUT_TORQUE, fmi_export::Value::Real(0.0));
+        p.set(VR_UNBALANCE_MODEL, fmi_export::Value::Integer(0));
         let mut m = RotorFmu::build(&p, &BuildEnv::default()).unwrap();
         assert_eq!(m.real(VR_STRESS_UNIFIED_MAX), 0.0);
         assert_eq!(m.real(VR_STRESS_SAFETY_FACTOR), SAFETY_FACTOR_CAP);

@@ -10,7 +10,6 @@
 use super::variables::*;
 use crate::checks::Rule;
 use crate::error::Field;
-use crate::fmi::ParameterValues;
 use crate::gear::eccentric_mass::UnbalanceModel;
 use crate::gear::mesh_stiffness::MeshModel;
 use crate::gear::tooth_strength::LoadFactors;
@@ -21,6 +20,7 @@ use crate::spec::{
     UnbalanceSpec,
 };
 use crate::strength::criteria::UstParams;
+use fmi_export::ParameterValues;
 
 /// Smallest non-zero `solver.dt` \[s\].
 pub const MIN_SOLVER_DT: f64 = 1e-8;
@@ -266,7 +266,7 @@ fn parameters_of(field: Option<Field>) -> &'static str {
 /// empty if none): the context of a failure that no single parameter check caught, e.g.
 /// a singular mass matrix from an absurd but finite length.
 pub(super) fn changed_parameters(params: &ParameterValues) -> String {
-    use crate::fmi::Value;
+    use fmi_export::Value;
     let changed: Vec<String> = params
         .iter()
         .filter(|(info, _)| matches!(info.causality, Causality::Parameter | Causality::Input))

@@ -12,9 +12,9 @@
 //! the mesh's contact state and the flank-contact time of the last communication step
 //! (`mesh.backlash`, `mesh.contact`).
 
-use crate::fmi::bytes::{Reader, Writer};
 use crate::gear::backlash::ContactState;
 use crate::simulation::{Inputs, SimState};
+use fmi_export::bytes::{Reader, Writer};
 
 /// Format tag and version of the encoded state.
 const STATE_TAG: [u8; 4] = *b"HGRS";

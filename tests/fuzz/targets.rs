@@ -4,8 +4,8 @@
 //! answered with a status or an error.
 #![allow(dead_code)]
 
-use helical_gear_rotor::fmi::snapshot::{FORMAT_VERSION, MAGIC, fnv1a_64};
-use helical_gear_rotor::fmi::types::*;
+use fmi_export::fmi2::types::*;
+use fmi_export::snapshot::{FORMAT_VERSION, MAGIC, fnv1a_64};
 use helical_gear_rotor::rotor_fmu::fmi2_exports::*;
 use helical_gear_rotor::rotor_fmu::variables::GUID;
 use helical_gear_rotor::simulation::{Simulation, SimulationOptions};
@@ -13,7 +13,7 @@ use std::ffi::{CString, c_char};
 
 /// Callbacks that discard every message.
 fn callbacks() -> fmi2CallbackFunctions {
-    helical_gear_rotor::fmi::master::callbacks(None)
+    fmi_testkit::fmi2::callbacks(None)
 }
 
 /// A fresh instance, initialized with 2 elements per shaft if `init`.

@@ -1,14 +1,11 @@
 //! Helpers of the rotor FMU's C-ABI tests (`tests/fmi_abi.rs`, `tests/robustness.rs`,
-//! `tests/call_sequences.rs`, `tests/fuzz_inprocess.rs`): the dlopen loader shared with the
-//! motor package (`tests/abi_support`) plus instances of this package's FMU.
+//! `tests/call_sequences.rs`, `tests/fuzz_inprocess.rs`): the test kit's FMI 2.0 loader
+//! (`fmi_testkit::fmi2`) plus instances of this package's FMU.
 
 #![allow(dead_code, unused_imports)]
 
-#[path = "../abi_support/mod.rs"]
-#[macro_use]
-mod abi_support;
-pub use abi_support::*;
-pub use helical_gear_rotor::fmi::types::*;
+pub use fmi_export::fmi2::types::*;
+pub use fmi_testkit::fmi2::{Api, C, LogSink as Sink, Vr};
 pub use helical_gear_rotor::rotor_fmu::variables::*;
 pub use std::ffi::{CStr, CString, c_char, c_void};
 pub use std::sync::{Arc, Mutex, OnceLock};
@@ -26,8 +23,15 @@ pub fn initialized(s: fmi2Status) -> bool {
 
 /// This package's FMU library, loaded once.
 pub fn api() -> &'static Api {
-    load_api("libhelical_gear_rotor.so")
+    fmi_testkit::fmi2::api(&fmi_testkit::cdylib_file_name("helical_gear_rotor"))
 }
+
+/// Callbacks that log into `sink`.
+pub fn callbacks(sink: &Arc<Sink>) -> fmi2CallbackFunctions {
+    fmi_testkit::fmi2::callbacks(Some(sink))
+}
+
+pub use fmi2Status::*;
 
 /// An instance with its log sink; freed on drop.
 pub struct Fmu {

@@ -1,168 +1,28 @@
 //! Helpers of the rotor FMU's FMI 3.0 C-ABI tests (`tests/fmi3_abi.rs`,
-//! `tests/fmi3_call_sequences.rs`): the cdylib's 75 `fmi3*` symbols (every function of
-//! `fmi3Functions.h`, FMI 3.0.2) resolved with dlopen/dlsym as an importer does, a
-//! per-instance log sink for the (non-variadic) `fmi3LogMessageCallback`, and instances
-//! of this package's FMU. The symbol table and the dlopen are `tests/abi_support`'s, the
-//! FMI 2.0 loader's. Not a test target itself (a subdirectory).
+//! `tests/fmi3_call_sequences.rs`): the test kit's FMI 3.0 table and log sink
+//! (`fmi_testkit::fmi3`) and instances of this package's FMU. Not a test target itself (a
+//! subdirectory).
 
 #![allow(dead_code, non_snake_case, unused_imports, clippy::type_complexity)]
 
-/// The FMI 2.0 helpers (`tests/support`, with the shared loader `tests/abi_support`), for
+/// The FMI 2.0 helpers (`tests/support`, on the test kit's loader), for
 /// the tests that compare the two interfaces of the library.
 #[path = "../support/mod.rs"]
-#[macro_use]
 pub mod support;
-use support::open_library;
 pub use support::{seeded_runner, sequence_count};
 
-pub use helical_gear_rotor::fmi3::types::*;
+pub use fmi_export::fmi3::types::*;
 pub use helical_gear_rotor::rotor_fmu::variables::*;
 pub use std::ffi::{CStr, CString, c_char, c_void};
 pub use std::sync::{Arc, Mutex, OnceLock};
 
 pub use fmi3Status::*;
 
-pub type I = fmi3Instance;
-pub type Vr = *const fmi3ValueReference;
-type Env = fmi3InstanceEnvironment;
-
-// The signatures of fmi3FunctionTypes.h (v3.0.2); fmi3Boolean and fmi3Clock are C `bool`
-// (one byte), `size_t` is usize.
-fmu_api!(Api3 {
-    fmi3GetVersion: unsafe extern "C" fn() -> fmi3String,
-    fmi3SetDebugLogging: unsafe extern "C" fn(I, fmi3Boolean, usize, *const fmi3String) -> fmi3Status,
-    fmi3InstantiateModelExchange: unsafe extern "C" fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, Env, fmi3LogMessageCallback) -> I,
-    fmi3InstantiateCoSimulation: unsafe extern "C" fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3Boolean, fmi3Boolean, Vr, usize, Env, fmi3LogMessageCallback, fmi3IntermediateUpdateCallback) -> I,
-    fmi3InstantiateScheduledExecution: unsafe extern "C" fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, Env, fmi3LogMessageCallback, fmi3ClockUpdateCallback, fmi3PreemptionCallback, fmi3PreemptionCallback) -> I,
-    fmi3FreeInstance: unsafe extern "C" fn(I),
-    fmi3EnterInitializationMode: unsafe extern "C" fn(I, fmi3Boolean, f64, f64, fmi3Boolean, f64) -> fmi3Status,
-    fmi3ExitInitializationMode: unsafe extern "C" fn(I) -> fmi3Status,
-    fmi3EnterEventMode: unsafe extern "C" fn(I) -> fmi3Status,
-    fmi3Terminate: unsafe extern "C" fn(I) -> fmi3Status,
-    fmi3Reset: unsafe extern "C" fn(I) -> fmi3Status,
-    fmi3GetFloat32: unsafe extern "C" fn(I, Vr, usize, *mut f32, usize) -> fmi3Status,
-    fmi3GetFloat64: unsafe extern "C" fn(I, Vr, usize, *mut f64, usize) -> fmi3Status,
-    fmi3GetInt8: unsafe extern "C" fn(I, Vr, usize, *mut i8, usize) -> fmi3Status,
-    fmi3GetUInt8: unsafe extern "C" fn(I, Vr, usize, *mut u8, usize) -> fmi3Status,
-    fmi3GetInt16: unsafe extern "C" fn(I, Vr, usize, *mut i16, usize) -> fmi3Status,
-    fmi3GetUInt16: unsafe extern "C" fn(I, Vr, usize, *mut u16, usize) -> fmi3Status,
-    fmi3GetInt32: unsafe extern "C" fn(I, Vr, usize, *mut i32, usize) -> fmi3Status,
-    fmi3GetUInt32: unsafe extern "C" fn(I, Vr, usize, *mut u32, usize) -> fmi3Status,
-    fmi3GetInt64: unsafe extern "C" fn(I, Vr, usize, *mut i64, usize) -> fmi3Status,
-    fmi3GetUInt64: unsafe extern "C" fn(I, Vr, usize, *mut u64, usize) -> fmi3Status,
-    fmi3GetBoolean: unsafe extern "C" fn(I, Vr, usize, *mut fmi3Boolean, usize) -> fmi3Status,
-    fmi3GetString: unsafe extern "C" fn(I, Vr, usize, *mut fmi3String, usize) -> fmi3Status,
-    fmi3GetBinary: unsafe extern "C" fn(I, Vr, usize, *mut usize, *mut fmi3Binary, usize) -> fmi3Status,
-    fmi3GetClock: unsafe extern "C" fn(I, Vr, usize, *mut fmi3Clock) -> fmi3Status,
-    fmi3SetFloat32: unsafe extern "C" fn(I, Vr, usize, *const f32, usize) -> fmi3Status,
-    fmi3SetFloat64: unsafe extern "C" fn(I, Vr, usize, *const f64, usize) -> fmi3Status,
-    fmi3SetInt8: unsafe extern "C" fn(I, Vr, usize, *const i8, usize) -> fmi3Status,
-    fmi3SetUInt8: unsafe extern "C" fn(I, Vr, usize, *const u8, usize) -> fmi3Status,
-    fmi3SetInt16: unsafe extern "C" fn(I, Vr, usize, *const i16, usize) -> fmi3Status,
-    fmi3SetUInt16: unsafe extern "C" fn(I, Vr, usize, *const u16, usize) -> fmi3Status,
-    fmi3SetInt32: unsafe extern "C" fn(I, Vr, usize, *const i32, usize) -> fmi3Status,
-    fmi3SetUInt32: unsafe extern "C" fn(I, Vr, usize, *const u32, usize) -> fmi3Status,
-    fmi3SetInt64: unsafe extern "C" fn(I, Vr, usize, *const i64, usize) -> fmi3Status,
-    fmi3SetUInt64: unsafe extern "C" fn(I, Vr, usize, *const u64, usize) -> fmi3Status,
-    fmi3SetBoolean: unsafe extern "C" fn(I, Vr, usize, *const fmi3Boolean, usize) -> fmi3Status,
-    fmi3SetString: unsafe extern "C" fn(I, Vr, usize, *const fmi3String, usize) -> fmi3Status,
-    fmi3SetBinary: unsafe extern "C" fn(I, Vr, usize, *const usize, *const fmi3Binary, usize) -> fmi3Status,
-    fmi3SetClock: unsafe extern "C" fn(I, Vr, usize, *const fmi3Clock) -> fmi3Status,
-    fmi3GetNumberOfVariableDependencies: unsafe extern "C" fn(I, fmi3ValueReference, *mut usize) -> fmi3Status,
-    fmi3GetVariableDependencies: unsafe extern "C" fn(I, fmi3ValueReference, *mut usize, *mut fmi3ValueReference, *mut usize, *mut fmi3DependencyKind, usize) -> fmi3Status,
-    fmi3GetFMUState: unsafe extern "C" fn(I, *mut fmi3FMUState) -> fmi3Status,
-    fmi3SetFMUState: unsafe extern "C" fn(I, fmi3FMUState) -> fmi3Status,
-    fmi3FreeFMUState: unsafe extern "C" fn(I, *mut fmi3FMUState) -> fmi3Status,
-    fmi3SerializedFMUStateSize: unsafe extern "C" fn(I, fmi3FMUState, *mut usize) -> fmi3Status,
-    fmi3SerializeFMUState: unsafe extern "C" fn(I, fmi3FMUState, *mut fmi3Byte, usize) -> fmi3Status,
-    fmi3DeserializeFMUState: unsafe extern "C" fn(I, *const fmi3Byte, usize, *mut fmi3FMUState) -> fmi3Status,
-    fmi3GetDirectionalDerivative: unsafe extern "C" fn(I, Vr, usize, Vr, usize, *const f64, usize, *mut f64, usize) -> fmi3Status,
-    fmi3GetAdjointDerivative: unsafe extern "C" fn(I, Vr, usize, Vr, usize, *const f64, usize, *mut f64, usize) -> fmi3Status,
-    fmi3EnterConfigurationMode: unsafe extern "C" fn(I) -> fmi3Status,
-    fmi3ExitConfigurationMode: unsafe extern "C" fn(I) -> fmi3Status,
-    fmi3GetIntervalDecimal: unsafe extern "C" fn(I, Vr, usize, *mut f64, *mut fmi3IntervalQualifier) -> fmi3Status,
-    fmi3GetIntervalFraction: unsafe extern "C" fn(I, Vr, usize, *mut u64, *mut u64, *mut fmi3IntervalQualifier) -> fmi3Status,
-    fmi3GetShiftDecimal: unsafe extern "C" fn(I, Vr, usize, *mut f64) -> fmi3Status,
-    fmi3GetShiftFraction: unsafe extern "C" fn(I, Vr, usize, *mut u64, *mut u64) -> fmi3Status,
-    fmi3SetIntervalDecimal: unsafe extern "C" fn(I, Vr, usize, *const f64) -> fmi3Status,
-    fmi3SetIntervalFraction: unsafe extern "C" fn(I, Vr, usize, *const u64, *const u64) -> fmi3Status,
-    fmi3SetShiftDecimal: unsafe extern "C" fn(I, Vr, usize, *const f64) -> fmi3Status,
-    fmi3SetShiftFraction: unsafe extern "C" fn(I, Vr, usize, *const u64, *const u64) -> fmi3Status,
-    fmi3EvaluateDiscreteStates: unsafe extern "C" fn(I) -> fmi3Status,
-    fmi3UpdateDiscreteStates: unsafe extern "C" fn(I, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut f64) -> fmi3Status,
-    fmi3EnterContinuousTimeMode: unsafe extern "C" fn(I) -> fmi3Status,
-    fmi3CompletedIntegratorStep: unsafe extern "C" fn(I, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean) -> fmi3Status,
-    fmi3SetTime: unsafe extern "C" fn(I, f64) -> fmi3Status,
-    fmi3SetContinuousStates: unsafe extern "C" fn(I, *const f64, usize) -> fmi3Status,
-    fmi3GetContinuousStateDerivatives: unsafe extern "C" fn(I, *mut f64, usize) -> fmi3Status,
-    fmi3GetEventIndicators: unsafe extern "C" fn(I, *mut f64, usize) -> fmi3Status,
-    fmi3GetContinuousStates: unsafe extern "C" fn(I, *mut f64, usize) -> fmi3Status,
-    fmi3GetNominalsOfContinuousStates: unsafe extern "C" fn(I, *mut f64, usize) -> fmi3Status,
-    fmi3GetNumberOfEventIndicators: unsafe extern "C" fn(I, *mut usize) -> fmi3Status,
-    fmi3GetNumberOfContinuousStates: unsafe extern "C" fn(I, *mut usize) -> fmi3Status,
-    fmi3EnterStepMode: unsafe extern "C" fn(I) -> fmi3Status,
-    fmi3GetOutputDerivatives: unsafe extern "C" fn(I, Vr, usize, *const i32, *mut f64, usize) -> fmi3Status,
-    fmi3DoStep: unsafe extern "C" fn(I, f64, f64, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut f64) -> fmi3Status,
-    fmi3ActivateModelPartition: unsafe extern "C" fn(I, fmi3ValueReference, f64) -> fmi3Status,
-});
+pub use fmi_testkit::fmi3::{Api3, I, Line3, Sink3, Vr, log3};
 
 /// This package's FMU library with its FMI 3.0 table, loaded once.
 pub fn api3() -> &'static Api3 {
-    static API: OnceLock<Api3> = OnceLock::new();
-    API.get_or_init(|| unsafe { Api3::load(open_library("libhelical_gear_rotor.so")) })
-}
-
-/// One logged line: status, category (`None` for a NULL category), message.
-pub type Line3 = (fmi3Status, Option<String>, String);
-
-/// The lines one instance logged (its `instanceEnvironment`).
-#[derive(Default)]
-pub struct Sink3(pub Mutex<Vec<Line3>>);
-
-impl Sink3 {
-    pub fn lines(&self) -> Vec<Line3> {
-        self.0.lock().unwrap_or_else(|e| e.into_inner()).clone()
-    }
-    pub fn len(&self) -> usize {
-        self.0.lock().unwrap_or_else(|e| e.into_inner()).len()
-    }
-    /// Whether a message contains `s`.
-    pub fn contains(&self, s: &str) -> bool {
-        self.lines().iter().any(|(_, _, m)| m.contains(s))
-    }
-    /// Whether a message from line `from` on contains `s`.
-    pub fn contains_since(&self, from: usize, s: &str) -> bool {
-        self.lines()[from..].iter().any(|(_, _, m)| m.contains(s))
-    }
-    /// The lines as text, for assertion messages.
-    pub fn dump(&self) -> String {
-        format!("{:?}", self.lines())
-    }
-}
-
-/// The `fmi3LogMessageCallback`: appends to the [`Sink3`] behind `env` (nothing for NULL).
-///
-/// # Safety
-/// `env` is NULL or a `Sink3` that outlives the instance; the strings are NULL or
-/// NUL-terminated.
-pub unsafe extern "C" fn log3(
-    env: fmi3InstanceEnvironment,
-    status: fmi3Status,
-    category: fmi3String,
-    message: fmi3String,
-) {
-    if env.is_null() {
-        return;
-    }
-    let text = |p: fmi3String| {
-        (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-    };
-    let sink = unsafe { &*(env as *const Sink3) };
-    sink.0.lock().unwrap_or_else(|e| e.into_inner()).push((
-        status,
-        text(category),
-        text(message).unwrap_or_else(|| "<NULL message>".into()),
-    ));
+    fmi_testkit::fmi3::api3(&fmi_testkit::cdylib_file_name("helical_gear_rotor"))
 }
 
 /// The arguments of fmi3InstantiateCoSimulation, with the defaults of a plain importer.

@@ -1,17 +1,16 @@
 //! The thin FMI adapter of the DC motor: parameters → [`DcMotor`], inputs → [`Drive`] and
 //! load, outputs and state bytes. Everything FMI (state machine, values, snapshots,
-//! rollback, C ABI) is the main package's generic layer.
+//! rollback, C ABI) is the generic runtime `fmi-export`.
 
 use crate::dc_motor::{DcMotor, Drive, MotorParams, MotorState, RPM, Shaft};
 use crate::variables::*;
-use helical_gear_rotor::checks::Rule;
-use helical_gear_rotor::fmi::bytes::{Reader, Writer};
-use helical_gear_rotor::fmi::{BuildEnv, FmuModel, Inputs, ParameterValues, StepFailure};
+use fmi_export::bytes::{Reader, Writer};
+use fmi_export::{BuildEnv, FmuModel, Inputs, ParameterValues, StepFailure};
 
 /// The motor FMU's model.
 pub struct DcMotorFmu {
     motor: DcMotor,
-    /// Speed set-point [rad/s] at the current communication point (end of the last step):
+    /// Speed set-point \[rad/s\] at the current communication point (end of the last step):
     /// the `voltage` output is the controller's output for it, so outputs do not depend
     /// on the inputs directly.
     setpoint: f64,
@@ -20,14 +19,16 @@ pub struct DcMotorFmu {
 }
 
 // The motor's 34 `fmi2*` and 75 `fmi3*` C symbols (DcMotorPI.fmu and DcMotorPI-fmi3.fmu).
-helical_gear_rotor::export_fmi2!(DcMotorFmu);
-helical_gear_rotor::export_fmi3!(DcMotorFmu);
+fmi_export::export_fmi2!(DcMotorFmu);
+fmi_export::export_fmi3!(DcMotorFmu);
 
 fn finite(p: &ParameterValues, vr: u32, name: &str) -> Result<f64, String> {
     let v = p.real(vr);
-    Rule::Finite
-        .check(v)
-        .map_err(|rule| format!("{name} = {v}: {rule}"))
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("{name} = {v}: must be finite"))
+    }
 }
 
 impl FmuModel for DcMotorFmu {
@@ -129,40 +130,5 @@ impl FmuModel for DcMotorFmu {
         self.motor.state = state;
         self.setpoint = setpoint;
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_xml_guid_is_the_content_hash() {
-        assert_eq!(
-            MODEL_INFO.xml_guid, MODEL_INFO.guid,
-            "fmu_scripts/dc_motor/modelDescription/modelDescription.xml: stale guid; run `bash fmu_scripts/build_motor_fmu.sh --update-guid`"
-        );
-    }
-
-    #[test]
-    fn every_category_the_layer_uses_is_declared() {
-        let missing = helical_gear_rotor::fmi::logging::undeclared_categories(&MODEL_INFO);
-        assert!(
-            missing.is_empty(),
-            "modelDescription.xml must declare {missing:?}"
-        );
-    }
-
-    #[test]
-    fn builds_at_rest_from_the_start_values() {
-        let p = ParameterValues::from_start_values(&MODEL_INFO);
-        let env = BuildEnv::default();
-        let mut m = DcMotorFmu::build(&p, &env).unwrap();
-        assert_eq!(m.real(VR_SPEED), 0.0);
-        assert_eq!(m.real(VR_TORQUE), 0.0);
-        let mut bytes = Vec::new();
-        m.save_state(&mut bytes);
-        m.restore_state(&bytes).unwrap();
-        assert!(m.restore_state(&bytes[1..]).is_err());
     }
 }
