@@ -1,6 +1,6 @@
-"""Plot of the energy balance of a torque-driven motor run-up (tests/energy_balance.rs).
+"""Plot of the energy balance of a torque-driven motor run-up (tests/physics/energy_balance.rs).
 
-Run:  HGR_ENERGY_CSV=out/energy.csv cargo test --release --test energy_balance
+Run:  HGR_ENERGY_CSV=out/energy.csv cargo test --release --test physics energy_balance
       .venv/bin/python -m fmu_scripts.energy_plot out/energy.csv docs/energy_balance.png
 """
 

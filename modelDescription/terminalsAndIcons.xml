@@ -2,7 +2,7 @@
 <!-- FMI 3.0 terminals of HelicalGearRotor (FMI 3.0.2, section 2.4 "Terminals and Icons",
   "Definition of Terminals"; packaged as terminalsAndIcons/terminalsAndIcons.xml of the 3.0
   FMU). Every variableName is a variable of modelDescription/modelDescription.xml
-  (tests/model_description3.rs).
+  (tests/repository/model_description3.rs).
 
   terminalKind: the standard asks for reverse-DNS names or, for vendor kinds, a leading
   "_vendorName". The Modelica kind Modelica.Mechanics.Rotational.Interfaces.Flange_a is not

@@ -1,7 +1,7 @@
 //! The dense reference: re-forms M, C, K and F of the whole system every step from the
 //! dense global matrices and the full eccentric terms, and LU-factors K̄ (faer; the paper's
 //! algorithm, Section 4). It shares no solver code with the fast paths and is their oracle
-//! (tests/simulation.rs, tests/modal_reduction.rs). The start's static solution and
+//! (tests/physics/simulation.rs, tests/physics/modal_reduction.rs). The start's static solution and
 //! consistent acceleration are dense solves as well.
 
 use faer::Mat;

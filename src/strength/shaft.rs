@@ -12,7 +12,7 @@
 //! σx = N/A − Mz·y/I + My·z/I term by term; γxy = v′ − θz, γxz = w′ + θy are the section's
 //! mean shear strains (κ: Cowper), and twist u_y = −zθx, u_z = yθx gives T = GJθx′. The
 //! resultants act on the +x face of the cut, as [`section`](crate::strength::section) expects.
-//! `tests/shaft_stress.rs` proves the signs: a cantilever bent toward +y (+z) is in tension
+//! `tests/physics/shaft_stress.rs` proves the signs: a cantilever bent toward +y (+z) is in tension
 //! on its convex −y (−z) fibre at the root.
 //!
 //! The stress tensor at a point is [`section::stress_at`](crate::strength::section::stress_at): exact axial, bending and

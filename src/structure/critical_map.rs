@@ -10,7 +10,7 @@
 //! Each μ > 0 is one critical speed, forward and backward whirl alike; μ ≤ 0 has none (the
 //! forward mode of a disk whose I_p exceeds I_d). These are the crossings of the 1X line
 //! that `modal::critical_speeds` brackets and bisects, from one eigen-solve instead of a
-//! speed sweep (`tests/statics.rs` compares the two). The inverse formulation gives the
+//! speed sweep (`tests/physics/statics.rs` compares the two). The inverse formulation gives the
 //! lowest modes to relative round-off even when K spans many decades (soft bearings).
 
 use faer::{Mat, MatRef, c64};

@@ -11,7 +11,7 @@
 //!   (ξ = 0) the cut's +x face belongs to the element's left neighbour, so the resultants
 //!   are −f_e\[0..6\]; at its second end (ξ = 1) they are +f_e\[6..12\]. With nodal loads only
 //!   (no gravity) shear is constant and moment linear in each element, and these equal
-//!   the strain recovery of `strength::shaft::section_resultants` (`tests/statics.rs`);
+//!   the strain recovery of `strength::shaft::section_resultants` (`tests/physics/statics.rs`);
 //! * reactions: the generalized force \[N, N·m\] each support puts on the shaft at its node,
 //!   −K_s q (q̇ = 0): bearings, axial stops, the load coupling (dynamometer mode) and the
 //!   drive coupling (speed-driven mode);

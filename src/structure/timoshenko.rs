@@ -13,7 +13,7 @@
 //!   K = ∫ EA Nx′ᵀNx′ + GJ Nθx′ᵀNθx′ + EI(Nθy′ᵀNθy′ + Nθz′ᵀNθz′)
 //!       + κGA(γyᵀγy + γzᵀγz) ds,  γy = Ny′ − Nθz, γz = Nz′ + Nθy,
 //! evaluated exactly by 5-point Gauss–Legendre quadrature (the integrands are polynomials
-//! of degree ≤ 6 in ξ). `tests/timoshenko.rs` checks them against the closed forms.
+//! of degree ≤ 6 in ξ). `tests/physics/timoshenko.rs` checks them against the closed forms.
 
 use nalgebra::{SMatrix, SVector};
 

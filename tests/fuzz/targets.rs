@@ -1,5 +1,5 @@
 //! The two fuzz targets' bodies, shared by the cargo-fuzz crate (`tests/fuzz`, libFuzzer)
-//! and the in-process mutation fuzzer that runs in CI (`tests/fuzz_inprocess.rs`).
+//! and the in-process mutation fuzzer that runs in CI (`tests/fmu/fuzz_inprocess.rs`).
 //! A target "fails" only by crashing, panicking, hanging or leaking; every input must be
 //! answered with a status or an error.
 #![allow(dead_code)]

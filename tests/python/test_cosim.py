@@ -59,7 +59,7 @@ def test_motor_tracks_its_setpoint_after_the_run_up(short_run):
 def test_the_motor_feels_the_train_inertia(short_run):
     """Two-way: on the first ramp the motor's shaft torque minus the reflected load equals
     J_total dw/dt, J_total by hand: the motor's rotor, the train of the paper's case
-    (0.13943 kg.m2: shafts, gears, eccentric masses; tests/drive_modes.rs) and the driven
+    (0.13943 kg.m2: shafts, gears, eccentric masses; tests/physics/drive_modes.rs) and the driven
     machine reflected, J_L (z1/z2)^2; dw/dt fitted to drive.speed."""
     t, n = short_run["t"], short_run["speed"]
     ramp = (t > 0.3) & (t < 1.1)

@@ -1,8 +1,11 @@
-//! Helpers of the rotor FMU's C-ABI tests (`tests/fmi_abi.rs`, `tests/robustness.rs`,
-//! `tests/call_sequences.rs`, `tests/fuzz_inprocess.rs`): the test kit's FMI 2.0 loader
-//! (`fmi_testkit::fmi2`) plus instances of this package's FMU.
+//! Helpers of the rotor FMU's C-ABI tests, shared by the test binaries that drive the FMU
+//! (`tests/physics`, `tests/fmu`, `tests/sequences`, each including this module): the test
+//! kit's FMI 2.0 loader (`fmi_testkit::fmi2`) plus instances of this package's FMU, and in
+//! [`fmi3`] the same for FMI 3.0.
 
 #![allow(dead_code, unused_imports)]
+
+pub mod fmi3;
 
 pub use fmi_export::fmi2::types::*;
 pub use fmi_testkit::fmi2::{Api, C, LogSink as Sink, Vr};
@@ -169,7 +172,7 @@ pub fn set_str(f: &Fmu, vr: u32, s: &str) -> fmi2Status {
 }
 
 /// The number of random call sequences per property test: `HGR_SEQUENCES` when set, else
-/// `default` (`tests/call_sequences.rs`, `tests/fmi3_call_sequences.rs`).
+/// `default` (`tests/sequences/fmi2.rs`, `tests/sequences/fmi3.rs`).
 pub fn sequence_count(default: u32) -> u32 {
     std::env::var("HGR_SEQUENCES")
         .ok()

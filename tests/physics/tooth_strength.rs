@@ -11,8 +11,7 @@
 //! method (the fillet generated numerically by the basic rack) and against the published
 //! tip-load factors Y_Fa, Y_Sa.
 
-mod support;
-use support::*;
+use crate::support::*;
 
 use helical_gear_rotor::gear::geometry::{GearGeometry, GearParams};
 use helical_gear_rotor::gear::root_stress::{

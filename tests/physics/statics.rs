@@ -2,7 +2,7 @@
 //! (`src/structure/critical_map.rs`), each against an independent reference: the
 //! simulation's own start, conservation (equilibrium of each shaft), the strain recovery
 //! of `strength/shaft.rs`, the simply supported Timoshenko beam, the beam-theory hand
-//! values of the paper's standstill case (`tests/shaft_stress.rs`, `standstill_hand`), the
+//! values of the paper's standstill case (`tests/physics/shaft_stress.rs`, `standstill_hand`), the
 //! bisected 1X crossings of `modal::critical_speeds`, the pinned–pinned rotating
 //! Timoshenko shaft and the rigid shaft on soft springs.
 
@@ -237,7 +237,7 @@ fn simply_supported_shaft_with_a_point_load() {
     println!("simply supported: worst relative deviation {worst:.1e}");
 }
 
-/// Beam theory, the reasoning of `standstill_hand` in `tests/shaft_stress.rs`: the tooth
+/// Beam theory, the reasoning of `standstill_hand` in `tests/physics/shaft_stress.rs`: the tooth
 /// forces Ft, Fr, Fa of `GearGeometry::tooth_forces(126 N·m)` at the pitch point of each
 /// gear (centre line along +y: on gear 1 F1 = (Fa, −Fr, −Ft) at (0, r_w1, 0), moment
 /// M1 = r × F1, so M1x = −T; on gear 2 F2 = −F1 at (0, −r_w2, 0)); each shaft has two

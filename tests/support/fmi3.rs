@@ -1,15 +1,10 @@
-//! Helpers of the rotor FMU's FMI 3.0 C-ABI tests (`tests/fmi3_abi.rs`,
-//! `tests/fmi3_call_sequences.rs`): the test kit's FMI 3.0 table and log sink
-//! (`fmi_testkit::fmi3`) and instances of this package's FMU. Not a test target itself (a
-//! subdirectory).
+//! Helpers of the rotor FMU's FMI 3.0 C-ABI tests (`tests/fmu/fmi3_abi.rs`,
+//! `tests/sequences/fmi3.rs`): the test kit's FMI 3.0 table and log sink
+//! (`fmi_testkit::fmi3`) and instances of this package's FMU.
 
 #![allow(dead_code, non_snake_case, unused_imports, clippy::type_complexity)]
 
-/// The FMI 2.0 helpers (`tests/support`, on the test kit's loader), for
-/// the tests that compare the two interfaces of the library.
-#[path = "../support/mod.rs"]
-pub mod support;
-pub use support::{seeded_runner, sequence_count};
+pub use super::{seeded_runner, sequence_count};
 
 pub use fmi_export::fmi3::types::*;
 pub use helical_gear_rotor::rotor_fmu::variables::*;

@@ -1,4 +1,4 @@
-//! Random FMI 3.0 call sequences through the C ABI (proptest, as `tests/call_sequences.rs`
+//! Random FMI 3.0 call sequences through the C ABI (proptest, as `tests/sequences/fmi2.rs`
 //! for FMI 2.0): every function class in every state, with valid and invalid value
 //! references, types, `nValues`, NULLs, NaN, infinities, zero, negative or huge steps,
 //! wrong communication points, FMU states (also corrupted bytes and wrong sizes), and the
@@ -52,16 +52,15 @@
 //!   state as if fmi3Instantiate would have been called"); the oracle follows the FMU when
 //!   deciding whether an error must be logged.
 //! * Status messages are logged with loggingOn = false (the layer's policy, as the
-//!   Reference FMUs do; `tests/fmi3_abi.rs`).
+//!   Reference FMUs do; `tests/fmu/fmi3_abi.rs`).
 //!
 //! `HGR_SEQUENCES` sets the number of sequences per test (default 4,000; two tests).
 
 #![allow(non_upper_case_globals, clippy::type_complexity)]
 
-mod support3;
+use crate::support::fmi3::*;
 use proptest::prelude::*;
 use std::collections::HashMap;
-use support3::*;
 
 /// The Co-Simulation states of this FMU (§2.3, §4.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -579,8 +579,7 @@ fn light_load_paper_case_parts_the_teeth_on_every_solver_path() {
 
 // ---- Through the FMU -------------------------------------------------------------------
 
-mod support;
-use support::*;
+use crate::support::*;
 
 /// The light-load case through the C ABI: `mesh.backlash` 20 µm, 5 N·m, 3,000 rpm.
 fn light_fmu() -> Fmu {

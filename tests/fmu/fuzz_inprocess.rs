@@ -6,7 +6,7 @@
 //! serialized states). `HGR_FUZZ_SCALE` scales the counts (default 40,000 mutated states, 3,000 mutated
 //! specifications).
 
-#[path = "fuzz/targets.rs"]
+#[path = "../fuzz/targets.rs"]
 mod targets;
 
 /// xorshift64*: deterministic, no dependency.

@@ -1,6 +1,6 @@
 //! `resources/paper_case.json` (packaged into the FMU's resources/ and selectable with
 //! `model.config = "paper_case.json"`) is exactly the library's paper case, so the two can
-//! never drift. Regenerate it with `HGR_WRITE_PAPER_CASE=1 cargo test --test paper_case_resource`.
+//! never drift. Regenerate it with `HGR_WRITE_PAPER_CASE=1 cargo test --test repository paper_case_resource`.
 
 use helical_gear_rotor::RotorSpec;
 

@@ -10,8 +10,7 @@
 //! hashes were recorded on x86-64 with AVX2 and FMA and without AVX-512; elsewhere the test
 //! says so and checks only that the run completes.
 
-mod support;
-use support::*;
+use crate::support::*;
 
 /// Hashes recorded on x86-64 with AVX2 + FMA, without AVX-512: (every output but the
 /// stress outputs, the stress outputs).
@@ -19,7 +18,7 @@ use support::*;
 /// The first of each pair was recorded before the stress outputs were split off (the
 /// outputs then hashed, less `stress.*`) and is unchanged since. The stress hashes were
 /// recorded when the maxima became the continuous ones around the circumference
-/// (docs/model.md#stress-recovery; tests/circumference.rs checks them against a dense
+/// (docs/model.md#stress-recovery; tests/physics/circumference.rs checks them against a dense
 /// reference).
 const PAPER_CASE_RIPPLE: (u64, u64) = (0xbc73_383c_24ef_bd3a, 0xa840_4c13_22c0_395f);
 const REDUCED_RIPPLE: (u64, u64) = (0xda27_1013_d7c0_fdde, 0x451a_acff_cb7c_db90);
@@ -53,7 +52,7 @@ fn recorded_machine() -> bool {
 }
 
 /// The calculated parameters the hashes cover: all but the damping ratios `modal.zeta*`,
-/// added after the hashes were recorded (their checks live in tests/damped_modes.rs).
+/// added after the hashes were recorded (their checks live in tests/physics/damped_modes.rs).
 fn calculated() -> Vec<u32> {
     VARIABLES
         .iter()
@@ -65,8 +64,8 @@ fn calculated() -> Vec<u32> {
 
 /// Outputs added after the hashes were first recorded: hashing them would change every
 /// hash while the physics of the recorded ones stays bit-identical. Their own checks live
-/// in tests/drive_modes.rs, tests/fmi_abi.rs, tests/shaft_stress.rs and
-/// tests/tooth_strength.rs.
+/// in tests/physics/drive_modes.rs, tests/fmu/fmi2_abi.rs, tests/physics/shaft_stress.rs and
+/// tests/physics/tooth_strength.rs.
 const ADDED_OUTPUTS: [&str; 13] = [
     "drive.speed",
     "load.speed",
@@ -127,7 +126,7 @@ fn check(name: &str, got: (u64, u64), recorded: (u64, u64)) {
         assert_eq!(
             got, recorded,
             "{name}: the outputs changed bit for bit against the recorded run \
-             (got {:#018x}, {:#018x}); a deliberate change updates the constant in tests/regression.rs",
+             (got {:#018x}, {:#018x}); a deliberate change updates the constant in tests/fmu/regression.rs",
             got.0, got.1
         );
     } else {

@@ -11,9 +11,8 @@
 
 #![allow(non_upper_case_globals, clippy::type_complexity)]
 
-mod support;
+use crate::support::*;
 use proptest::prelude::*;
-use support::*;
 
 /// The Co-Simulation states of the standard. StepInProgress, StepCanceled and Fatal are
 /// never entered by a synchronous FMU; Error only after a panic (checked never to happen).

@@ -6,8 +6,7 @@
 
 #![allow(non_upper_case_globals, clippy::type_complexity)]
 
-mod support;
-use support::*;
+use crate::support::*;
 
 const H: f64 = 1e-4;
 
@@ -146,7 +145,9 @@ fn rule(name: &str) -> Rule {
         "newmark.gamma" => Interval(0.5, true, 0.5, true),
         "newmark.beta" => AtLeast(0.25),
         "solver.dt" => ZeroOrAtLeast(1e-8),
-        other => panic!("no physical rule for parameter {other}: add one to tests/robustness.rs"),
+        other => {
+            panic!("no physical rule for parameter {other}: add one to tests/fmu/robustness.rs")
+        }
     }
 }
 
@@ -694,7 +695,7 @@ fn loading_and_unloading_the_library_repeatedly_is_safe() {
 /// get/serialize/deserialize/set/free the state → free, `HGR_LEAK_CYCLES` times (default
 /// 20). Under valgrind:
 /// `valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1
-///  target/release/deps/robustness-* leak_cycles --test-threads=1` with HGR_LEAK_CYCLES=1000.
+///  target/release/deps/fmu-* robustness::leak_cycles --test-threads=1` with HGR_LEAK_CYCLES=1000.
 #[test]
 fn leak_cycles() {
     let cycles: usize = std::env::var("HGR_LEAK_CYCLES")

@@ -10,8 +10,7 @@
 
 #![allow(non_snake_case, non_upper_case_globals, clippy::type_complexity)]
 
-mod support;
-use support::*;
+use crate::support::*;
 
 const H: f64 = 1e-4;
 
@@ -829,7 +828,7 @@ fn do_steps_equal_driving_the_simulation_directly() {
         s[0],
         "cached"
     );
-    // The fatigue safety is the library's for the same state (tests/shaft_stress.rs checks
+    // The fatigue safety is the library's for the same state (tests/physics/shaft_stress.rs checks
     // the library against beam theory); between 0.5 and the yield factor for this state.
     let fatigue = ShaftStress::new(sim.model(), &opts)
         .unwrap()
@@ -1106,7 +1105,7 @@ fn an_aliasing_solver_dt_warns_once_naming_both_numbers() {
 fn torque_driven_fmu_integrates_its_own_speed() {
     // Through the C ABI: drive.mode 1 from 1,000 rpm under 126 N·m against a load torque of
     // 150 N·m with 0.5 kg·m² on the load. The library's rigid-train reference
-    // (tests/drive_modes.rs) gives J_eq = 0.13943 + 0.5·(17/60)² kg·m²; here the ports:
+    // (tests/physics/drive_modes.rs) gives J_eq = 0.13943 + 0.5·(17/60)² kg·m²; here the ports:
     // the speed rises at a = (126 − 150·17/60)/J_eq, input_speed set later is ignored, the
     // state round trip carries the speed.
     let f = new_fmu();

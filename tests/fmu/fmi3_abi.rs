@@ -1,5 +1,5 @@
 //! The FMI 3.0 Co-Simulation interface of the cdylib, through its C ABI only
-//! (dlopen/dlsym of `libhelical_gear_rotor.so`, as an importer does; `tests/support3`).
+//! (dlopen/dlsym of `libhelical_gear_rotor.so`, as an importer does; `tests/support/fmi3.rs`).
 //!
 //! * The 3.0 FMU and the 2.0 FMU of the same library agree bit for bit on the paper's case
 //!   (same `Instance`, same model: only the C signatures differ), and their FMU states
@@ -9,13 +9,11 @@
 //!   where Get, the FMU-state functions and Reset remain), §2.2.4 (fmi3Discard leaves the
 //!   state as it was), §2.2.7.2 (nValues), §4.2.1 (fmi3DoStep and its output arguments).
 //!
-//! The random call sequences against a state-machine oracle are `tests/fmi3_call_sequences.rs`.
+//! The random call sequences against a state-machine oracle are `tests/sequences/fmi3.rs`.
 
 #![allow(non_snake_case, non_upper_case_globals, clippy::type_complexity)]
 
-mod support3;
-use support3::support;
-use support3::*;
+use crate::support::fmi3::*;
 
 /// The communication step of the comparisons \[s\].
 const H: f64 = 1e-3;
@@ -58,13 +56,13 @@ fn run3(f: &Fmu3, t0: f64, n: usize) -> (Vec<Vec<u64>>, f64) {
 
 /// The same on a 2.0 instance (fmi2SetReal before each fmi2DoStep, no input derivatives:
 /// the input is held over the step, as in FMI 3.0 without intermediate update).
-fn run2(f: &support::Fmu, t0: f64, n: usize) -> (Vec<Vec<u64>>, f64) {
+fn run2(f: &crate::support::Fmu, t0: f64, n: usize) -> (Vec<Vec<u64>>, f64) {
     let outs = outputs3();
     let mut t = t0;
     let mut rows = Vec::with_capacity(n);
     for _ in 0..n {
-        assert_eq!(f.set(VR_INPUT_TORQUE, torque(t)), support::fmi2OK);
-        assert_eq!(f.step(t, H), support::fmi2OK, "{}", f.sink.dump());
+        assert_eq!(f.set(VR_INPUT_TORQUE, torque(t)), crate::support::fmi2OK);
+        assert_eq!(f.step(t, H), crate::support::fmi2OK, "{}", f.sink.dump());
         t += H;
         rows.push(bits(&f.get(&outs).unwrap()));
     }
@@ -112,7 +110,7 @@ fn version_and_every_symbol_of_the_header() {
 #[test]
 fn fmi3_and_fmi2_runs_of_the_paper_case_are_bit_identical() {
     let f3 = new_fmu3();
-    let f2 = support::new_fmu();
+    let f2 = crate::support::new_fmu();
     f3.init();
     f2.init();
     let outs = outputs3();
@@ -180,7 +178,7 @@ fn a_serialized_state_continues_bit_identically_in_a_fresh_instance() {
 #[test]
 fn states_cross_between_the_fmi2_and_the_fmi3_interface() {
     let a = api3();
-    let f2 = support::new_fmu();
+    let f2 = crate::support::new_fmu();
     f2.init();
     let (_, t) = run2(&f2, 0.0, 20);
     let s2 = f2.get_state();
@@ -201,10 +199,10 @@ fn states_cross_between_the_fmi2_and_the_fmi3_interface() {
     let s3 = g.get_state();
     let bytes = g.serialize(s3);
     g.free_state(s3);
-    let h = support::new_fmu();
+    let h = crate::support::new_fmu();
     let hs = h.deserialize(&bytes).unwrap();
-    let s = unsafe { (support::api().fmi2SetFMUstate)(h.c, hs) };
-    assert!(support::initialized(s), "{s:?}");
+    let s = unsafe { (crate::support::api().fmi2SetFMUstate)(h.c, hs) };
+    assert!(crate::support::initialized(s), "{s:?}");
     h.free_state(hs);
     let (rows3, _) = run3(&g, t3, 5);
     let (rows2, _) = run2(&h, t3, 5);
