@@ -6,8 +6,8 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+use helical_gear_rotor::analysis::modal::{campbell, rotor_modes_at_speed, undamped_modes};
 use helical_gear_rotor::strength::shaft::{ShaftStress, StressOptions};
-use helical_gear_rotor::structure::modal::{campbell, rotor_modes_at_speed, undamped_modes};
 use helical_gear_rotor::{RotorModel, RotorSpec};
 
 /// Median wall time [s] of `reps` runs of `f`.

@@ -25,10 +25,12 @@
 //!   physics, on the generic FMI runtime `fmi-export` (the workspace's `crates/`; feature
 //!   `fmi`, default; `--no-default-features` builds the physics alone).
 
+pub mod analysis;
 pub mod checks;
 pub mod dof;
 pub mod error;
 pub mod gear;
+pub mod monitor;
 #[cfg(feature = "fmi")]
 pub mod rotor_fmu;
 pub mod simulation;
@@ -37,13 +39,14 @@ pub mod spec;
 pub mod strength;
 pub mod structure;
 
-pub use error::{AnalysisError, Field, SpecError};
+pub use error::AnalysisError;
 pub use gear::eccentric_mass::UnbalanceModel;
-pub use gear::mesh_stiffness::MeshModel;
 pub use simulation::{
     InitialCondition, Inputs, Outputs, SetupError, SimState, Simulation, SimulationOptions,
     SolverKind, StepError,
 };
+pub use spec::error::{Field, SpecError};
+pub use spec::mesh_model::MeshModel;
 pub use spec::{RotorSpec, StageParams};
 pub use strength::shaft::{StressMaxima, StressOptions, stress_maxima};
 pub use structure::RotorModel;

@@ -5,7 +5,7 @@
 
 use std::fmt::Write as _;
 
-use helical_gear_rotor::structure::modal::{campbell, critical_speeds};
+use helical_gear_rotor::analysis::modal::{campbell, critical_speeds};
 use helical_gear_rotor::{RotorModel, RotorSpec};
 
 fn main() {

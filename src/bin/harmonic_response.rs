@@ -12,8 +12,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use helical_gear_rotor::RotorSpec;
+use helical_gear_rotor::analysis::harmonic::{HarmonicDamping, HarmonicModel};
 use helical_gear_rotor::dof::{self, global_dof};
-use helical_gear_rotor::structure::harmonic::{HarmonicDamping, HarmonicModel};
 
 const RPM: f64 = PI / 30.0;
 const MAX_RPM: f64 = 12_000.0;

@@ -4,12 +4,11 @@
 
 use std::fmt::Write as _;
 
+use helical_gear_rotor::analysis::modal::{SpeedMode, rotor_modes_at_speed};
 use helical_gear_rotor::gear::eccentric_mass::UnbalanceModel;
+use helical_gear_rotor::monitor::{Monitor, ToothRating};
 use helical_gear_rotor::simulation::{Simulation, SimulationOptions};
-use helical_gear_rotor::strength::shaft::{
-    ShaftStress, StressMaxima, StressOptions, stress_maxima,
-};
-use helical_gear_rotor::structure::modal::{SpeedMode, rotor_modes_at_speed};
+use helical_gear_rotor::strength::shaft::{StressMaxima, StressOptions, stress_maxima};
 use helical_gear_rotor::{RotorModel, RotorSpec};
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
@@ -44,21 +43,21 @@ fn dynamic_summary(out: &mut String, spec: &RotorSpec) {
     let q = sim.static_solution(126.0).expect("static solution");
     let m = stress_maxima(sim.model(), &q, &opts).expect("stress");
     stress_row(out, "126 N·m static, mean mesh", &m, yield_strength);
-    let mut sim = Simulation::new(spec, SimulationOptions::default(), 126.0, 10_000.0 * RPM)
+    let sim = Simulation::new(spec, SimulationOptions::default(), 126.0, 10_000.0 * RPM)
         .expect("simulation");
+    let mut monitor = Monitor::new(sim, &opts, ToothRating::default()).expect("stress stations");
     let (settle, window) = (2.0, 0.2);
-    sim.advance_to(settle).expect("run");
-    let mut stress = ShaftStress::new(sim.model(), &opts).expect("stress stations");
+    monitor.simulation_mut().advance_to(settle).expect("run");
     let mut worst: Option<StressMaxima> = None;
     let (mut ymin, mut ymax, mut zmin, mut zmax) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    let h = 10.0 * sim.dt();
-    while sim.state().time < settle + window {
-        let t = sim.state().time;
-        sim.advance_to(t + h).expect("run");
-        let o = sim.outputs();
+    let h = 10.0 * monitor.simulation().dt();
+    while monitor.simulation().state().time < settle + window {
+        let t = monitor.simulation().state().time;
+        monitor.simulation_mut().advance_to(t + h).expect("run");
+        let o = monitor.outputs();
         (ymin, ymax) = (ymin.min(o.gear1[1]), ymax.max(o.gear1[1]));
         (zmin, zmax) = (zmin.min(o.gear1[2]), zmax.max(o.gear1[2]));
-        let m = stress.maxima(&sim.state().q).expect("stress");
+        let m = monitor.shaft_stress().maxima;
         if worst
             .as_ref()
             .is_none_or(|w| m.unified.value > w.unified.value)

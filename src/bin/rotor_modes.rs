@@ -8,9 +8,9 @@ use std::f64::consts::PI;
 use std::fmt::Write as _;
 
 use faer::c64;
+use helical_gear_rotor::analysis::api684::{amplification_factor, separation};
+use helical_gear_rotor::analysis::modal::{ModeKind, SpeedMode, critical_speeds};
 use helical_gear_rotor::dof::{NODE_DOF, THETA_X, Y, Z};
-use helical_gear_rotor::structure::api684::{amplification_factor, separation};
-use helical_gear_rotor::structure::modal::{ModeKind, SpeedMode, critical_speeds};
 use helical_gear_rotor::{RotorSpec, Simulation, SimulationOptions};
 
 const RPM: f64 = PI / 30.0;

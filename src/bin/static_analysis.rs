@@ -13,10 +13,10 @@
 
 use std::fmt::Write as _;
 
-use helical_gear_rotor::structure::critical_map::{
+use helical_gear_rotor::analysis::critical_map::{
     critical_speed_map, log_range, synchronous_critical_speeds,
 };
-use helical_gear_rotor::structure::statics::{StaticLoads, Support, static_analysis};
+use helical_gear_rotor::analysis::statics::{StaticLoads, Support, static_analysis};
 use helical_gear_rotor::{RotorModel, RotorSpec};
 
 const TORQUE: f64 = 126.0;

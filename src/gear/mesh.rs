@@ -22,11 +22,13 @@ use faer::Mat;
 use nalgebra::{SVector, Vector3};
 
 use crate::dof::global_dof;
-use crate::error::{Field, SpecError};
 use crate::gear::backlash::{Backlash, ContactState};
-use crate::gear::geometry::{GearGeometry, Hand};
-use crate::gear::mesh_stiffness::{MeshStiffness, equivalent_mass, mesh_damping};
+use crate::gear::mesh_stiffness::{
+    IsoStiffnessOptions, MeshStiffness, equivalent_mass, mesh_damping,
+};
 use crate::spec::RotorSpec;
+use crate::spec::error::{Field, SpecError};
+use crate::spec::gear_geometry::{GearGeometry, Hand};
 
 /// The assembled gear mesh of a rotor.
 #[derive(Debug, Clone)]
@@ -56,7 +58,11 @@ impl GearMesh {
             return Ok(None);
         };
         let geometry = GearGeometry::new(&g.gears)?;
-        let stiffness = MeshStiffness::new(&geometry, g.stiffness_model()?, &g.iso_options())?;
+        let stiffness = MeshStiffness::new(
+            &geometry,
+            g.stiffness_model()?,
+            &IsoStiffnessOptions::of_pair(g),
+        )?;
         let bb = geometry.base_helix_angle;
         let at = geometry.working_pressure_angle;
         let s = g.drive_direction;

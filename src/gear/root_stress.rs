@@ -63,8 +63,8 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, FRAC_PI_6, PI};
 
-use crate::gear::geometry::{GearGeometry, involute};
 use crate::gear::tooth_strength::LoadFactors;
+use crate::spec::gear_geometry::{GearGeometry, involute};
 
 /// Tip radius of the basic rack ρ_fP / m_n \[-\]: ISO 53:1998 profile A (α = 20°,
 /// h_aP = m, h_fP = 1.25 m, ρ_fP = 0.38 m).

@@ -30,7 +30,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::gear::geometry::GearGeometry;
+use crate::spec::gear_geometry::GearGeometry;
 
 /// Elastic constants of the two gears' materials: (E \[Pa\], ν \[-\]), pinion first.
 pub type GearMaterials = [(f64, f64); 2];

@@ -37,11 +37,9 @@ use params::{
 };
 use variables::*;
 
-use crate::dof::global_dof;
-use crate::gear::root_stress::{BendingFactors, bending_safety, root_stress};
-use crate::gear::tooth_strength::{ContactFactors, LoadFactors, contact_stress};
-use crate::simulation::{Checkpoint, Inputs as SimInputs, Outputs, Simulation, StepError};
-use crate::strength::shaft::{ShaftStress, StressMaxima, StressOptions};
+use crate::monitor::Monitor;
+use crate::simulation::{Checkpoint, Inputs as SimInputs, Simulation, StepError};
+use crate::strength::shaft::StressOptions;
 use fmi_export::{BuildEnv, FmuModel, Inputs, ParameterValues, StepFailure};
 
 /// rpm → rad/s.
@@ -51,22 +49,6 @@ const RPM: f64 = std::f64::consts::PI / 30.0;
 /// nothing is loaded (an unloaded rotor): the largest finite double instead of +∞, which
 /// FMI masters and CSV writers handle badly.
 pub const SAFETY_FACTOR_CAP: f64 = f64::MAX;
-
-/// The pair's ISO 6336-2 data for the contact-stress outputs (its geometry is the mesh's).
-struct ToothContact {
-    factors: ContactFactors,
-    load: LoadFactors,
-    /// σ_Hlim \[Pa\].
-    limit: f64,
-}
-
-/// The pair's ISO 6336-3 data for the root-stress outputs (its geometry is the mesh's).
-struct ToothRoot {
-    factors: BendingFactors,
-    load: LoadFactors,
-    /// σ_Flim \[Pa\].
-    limit: f64,
-}
 
 /// A safety factor as an output: +∞ (nothing loaded) becomes [`SAFETY_FACTOR_CAP`].
 fn capped(n: f64) -> f64 {
@@ -84,20 +66,8 @@ pub const MAX_INTERNAL_STEPS_PER_DOSTEP: f64 = 1e7;
 
 /// The rotor model behind the exported FMI symbols.
 pub struct RotorFmu {
-    sim: Simulation,
-    /// The stations of the stress outputs, formed once.
-    shaft_stress: ShaftStress,
-    /// Yield strength for the safety factor \[Pa\].
-    yield_strength: f64,
-    /// Outputs of the current state (invalidated by a step or a restore).
-    outputs: Option<Outputs>,
-    /// Stress maxima and the lowest fatigue safety of the current state, computed on the
-    /// first `stress.*` read.
-    stress: Option<(StressMaxima, f64)>,
-    /// ISO 6336-2 contact stress of the pair (none without a gear pair).
-    contact: Option<ToothContact>,
-    /// ISO 6336-3 root stress of the pair (none without a gear pair).
-    root: Option<ToothRoot>,
+    /// The simulation with what it reports of its state (outputs, stresses).
+    monitor: Monitor,
     /// The state at the start of the current communication step (the rollback of a
     /// failed one); its vectors are reused from step to step.
     checkpoint: Checkpoint,
@@ -107,10 +77,6 @@ pub struct RotorFmu {
     overlap_ratio: f64,
     stiffness_mean: f64,
     modal: [f64; MODAL_COUNT],
-    /// `modal.zeta*` at the start speed [rad/s], formed on the first read (a damped
-    /// complex eigen-analysis: only the masters that read them pay for it).
-    start_speed: f64,
-    damping: Option<[f64; MODAL_COUNT]>,
 }
 
 // The rotor's 34 `fmi2*` and 75 `fmi3*` C symbols of this package's cdylib: one library
@@ -132,11 +98,6 @@ impl FmuModel for RotorFmu {
         } else {
             spec_from_config(config, env.resources)?
         };
-        let yield_strength = spec
-            .shafts
-            .iter()
-            .map(|s| s.material.yield_strength)
-            .fold(f64::INFINITY, f64::min);
         let stress_options = StressOptions {
             ust,
             ..StressOptions::default()
@@ -188,45 +149,19 @@ impl FmuModel for RotorFmu {
         for (m, f) in modal.iter_mut().zip(sim.natural_frequencies()) {
             *m = *f;
         }
-        let (contact_limit, bending_limit, load_factors) = tooth_strength(&p)?;
-        let contact = sim.mesh().map(|m| {
-            // Each gear's material is its shaft's.
-            let gp = spec.gear_pair.as_ref().expect("a mesh has a gear pair");
-            let of = |node| {
-                let s = &spec.shafts[sim.model().shaft_of_dof(global_dof(node, 0))].material;
-                (s.youngs_modulus, s.nu)
-            };
-            ToothContact {
-                factors: ContactFactors::new(&m.geometry, &[of(gp.gear1_node), of(gp.gear2_node)]),
-                load: load_factors,
-                limit: contact_limit,
-            }
-        });
-        let root = sim.mesh().map(|m| ToothRoot {
-            factors: BendingFactors::new(&m.geometry),
-            load: load_factors,
-            limit: bending_limit,
-        });
-        let shaft_stress = ShaftStress::new(sim.model(), &stress_options)
-            .map_err(|e| format!("the stress evaluation cannot be set up: {e}"))?;
+        let rating = tooth_strength(&p)?;
         let mut checkpoint = Checkpoint::default();
         sim.checkpoint(&mut checkpoint);
+        let monitor = Monitor::new(sim, &stress_options, rating)
+            .map_err(|e| format!("the stress evaluation cannot be set up: {e}"))?;
         let mut fmu = RotorFmu {
-            sim,
+            monitor,
             checkpoint,
-            shaft_stress,
-            yield_strength,
-            outputs: None,
-            stress: None,
-            contact,
-            root,
             mesh_frequency,
             contact_ratio,
             overlap_ratio,
             stiffness_mean,
             modal,
-            start_speed: speed_rpm * RPM,
-            damping: None,
         };
         // Finite but absurd parameters (E = 1e300 Pa) can overflow a result: refuse them
         // here, naming the value and the parameters, rather than hand out inf or NaN.
@@ -252,21 +187,21 @@ impl FmuModel for RotorFmu {
     }
 
     fn check_step(&self, _t: f64, h: f64) -> Result<(), String> {
-        let dt = self.sim.step_limit(h);
+        let sim = self.monitor.simulation();
+        let dt = sim.step_limit(h);
         let steps = (h / dt).ceil();
         if steps > MAX_INTERNAL_STEPS_PER_DOSTEP {
             return Err(format!(
                 "it needs {steps:e} internal steps of {dt:e} s (solver.dt {:e} s at this \
                  speed), more than the limit {MAX_INTERNAL_STEPS_PER_DOSTEP:e} per DoStep; \
                  use shorter communication steps",
-                self.sim.dt()
+                sim.dt()
             ));
         }
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64, inputs: &Inputs<'_>) -> Result<(), StepFailure> {
-        self.invalidate();
         let set = SimInputs {
             torque: inputs.value(VR_INPUT_TORQUE),
             speed: inputs.value(VR_INPUT_SPEED) * RPM,
@@ -282,22 +217,25 @@ impl FmuModel for RotorFmu {
             },
             message: e.to_string(),
         };
-        self.sim.set_inputs(set).map_err(|e| fail(&self.sim, e))?;
-        self.sim.advance_to(t + h).map_err(|e| fail(&self.sim, e))
+        let sim = self.monitor.simulation_mut();
+        sim.set_inputs(set).map_err(|e| fail(sim, e))?;
+        sim.advance_to(t + h).map_err(|e| fail(sim, e))
     }
 
     fn real(&mut self, vr: u32) -> f64 {
         let q = quantity(vr)
             .unwrap_or_else(|| panic!("rotor_fmu: value reference {vr} is not a computed Real"));
+        let m = &mut self.monitor;
         match q {
             Quantity::MeshFrequency => self.mesh_frequency,
             Quantity::ContactRatio => self.contact_ratio,
             Quantity::OverlapRatio => self.overlap_ratio,
             Quantity::StiffnessMean => self.stiffness_mean,
             Quantity::NaturalFrequency(k) => self.modal[k],
-            Quantity::DampingRatio(k) => self.damping_ratios()[k],
+            // 0 past the modes there are, or where the damped analysis refuses the model.
+            Quantity::DampingRatio(k) => m.start_damping_ratios().get(k).copied().unwrap_or(0.0),
             Quantity::Stress(c) => {
-                let s = self.stress().0;
+                let s = m.shaft_stress().maxima;
                 match c {
                     Criterion::VonMises => s.von_mises.value,
                     Criterion::TwinShear => s.twin_shear.value,
@@ -305,31 +243,17 @@ impl FmuModel for RotorFmu {
                     Criterion::Tresca => s.tresca.value,
                 }
             }
-            Quantity::SafetyFactor => capped(self.stress().0.safety_factor(self.yield_strength)),
-            Quantity::FatigueSafety => capped(self.fatigue_safety()),
-            Quantity::ContactStress => self.contact_stress(),
-            Quantity::MeshForcePeak => self.sim.mesh_force_peak(),
-            Quantity::DynamicFactor => {
-                let torque = self.sim.inputs().torque;
-                match self.sim.mesh() {
-                    Some(m) if torque != 0.0 => {
-                        self.sim.mesh_force_peak() / m.geometry.tooth_forces(torque).normal
-                    }
-                    _ => 0.0,
-                }
-            }
-            Quantity::ContactSafety => match &self.contact {
-                Some(c) => capped(c.limit / self.contact_stress()),
-                None => SAFETY_FACTOR_CAP,
-            },
-            Quantity::MeshContact => self.sim.mesh_contact(),
-            Quantity::RootStress(gear) => self.root_stress()[gear],
-            Quantity::BendingSafety(gear) => match &self.root {
-                Some(r) => capped(bending_safety(r.limit, self.root_stress()[gear])),
-                None => SAFETY_FACTOR_CAP,
-            },
+            Quantity::SafetyFactor => capped(m.safety_factor()),
+            Quantity::FatigueSafety => capped(m.shaft_stress().fatigue_safety),
+            Quantity::ContactStress => m.contact_stress(),
+            Quantity::MeshForcePeak => m.simulation().mesh_force_peak(),
+            Quantity::DynamicFactor => m.dynamic_factor(),
+            Quantity::ContactSafety => capped(m.contact_safety()),
+            Quantity::MeshContact => m.simulation().mesh_contact(),
+            Quantity::RootStress(gear) => m.root_stress()[gear],
+            Quantity::BendingSafety(gear) => capped(m.bending_safety(gear)),
             Quantity::Gear { gear, dof } => {
-                let o = self.outputs();
+                let o = m.outputs();
                 if gear == 0 {
                     o.gear1[dof]
                 } else {
@@ -337,27 +261,27 @@ impl FmuModel for RotorFmu {
                 }
             }
             Quantity::BearingForce { bearing, axis } => {
-                let o = self.outputs();
+                let o = m.outputs();
                 o.bearing_forces.get(bearing).map_or(0.0, |f| f[axis])
             }
-            Quantity::MeshStiffness => self.outputs().mesh_stiffness,
-            Quantity::MeshForce => self.outputs().mesh_force,
-            Quantity::TransmissionError => self.outputs().dte,
-            Quantity::OutputTorque => self.outputs().output_torque,
-            Quantity::DriveSpeed => self.outputs().drive_speed / RPM,
-            Quantity::LoadSpeed => self.outputs().load_speed / RPM,
-            Quantity::DriveTorque => self.outputs().drive_torque,
+            Quantity::MeshStiffness => m.outputs().mesh_stiffness,
+            Quantity::MeshForce => m.outputs().mesh_force,
+            Quantity::TransmissionError => m.outputs().dte,
+            Quantity::OutputTorque => m.outputs().output_torque,
+            Quantity::DriveSpeed => m.outputs().drive_speed / RPM,
+            Quantity::LoadSpeed => m.outputs().load_speed / RPM,
+            Quantity::DriveTorque => m.outputs().drive_torque,
         }
     }
 
     fn take_warnings(&mut self) -> Vec<String> {
-        self.sim.take_warnings()
+        self.monitor.take_warnings()
     }
 
     fn real_derivative(&mut self, vr: u32, order: i32) -> Option<f64> {
         match (quantity(vr)?, order) {
             (Quantity::Gear { gear, dof }, 1) => {
-                let o = self.outputs();
+                let o = self.monitor.outputs();
                 Some(if gear == 0 {
                     o.gear1_velocity[dof]
                 } else {
@@ -369,97 +293,35 @@ impl FmuModel for RotorFmu {
     }
 
     fn save_state(&self, out: &mut Vec<u8>) {
-        encode_state(self.sim.state(), out);
+        encode_state(self.monitor.simulation().state(), out);
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let n = self.sim.model().dof_count();
-        let r = self.sim.reduction().map_or(0, |b| b.r);
+        let sim = self.monitor.simulation_mut();
+        let n = sim.model().dof_count();
+        let r = sim.reduction().map_or(0, |b| b.r);
         let state = decode_state(bytes, n, r)?;
-        self.sim.restore(state).map_err(|e| e.to_string())?;
-        self.invalidate();
-        Ok(())
+        sim.restore(state).map_err(|e| e.to_string())
     }
 
     /// Copies the state into `self.checkpoint` (no encoding; no allocation after the
     /// first step); `buf` stays unused.
     fn checkpoint(&mut self, _buf: &mut Vec<u8>) {
-        self.sim.checkpoint(&mut self.checkpoint);
+        self.monitor.simulation().checkpoint(&mut self.checkpoint);
     }
 
     fn rollback(&mut self, _buf: &[u8]) -> Result<(), String> {
-        self.sim
+        self.monitor
+            .simulation_mut()
             .rollback(&self.checkpoint)
-            .map_err(|e| e.to_string())?;
-        self.invalidate();
-        Ok(())
+            .map_err(|e| e.to_string())
     }
 }
 
 impl RotorFmu {
     /// The simulation (for tests and tools).
     pub fn simulation(&self) -> &Simulation {
-        &self.sim
-    }
-
-    fn invalidate(&mut self) {
-        self.outputs = None;
-        self.stress = None;
-    }
-
-    fn outputs(&mut self) -> &Outputs {
-        self.outputs.get_or_insert_with(|| self.sim.outputs())
-    }
-
-    /// `modal.zeta1` … `modal.zeta10`: the damped modes' ratios at the start speed (0 past
-    /// the modes there are, or where the damped analysis refuses the model).
-    fn damping_ratios(&mut self) -> [f64; MODAL_COUNT] {
-        let (sim, speed) = (&self.sim, self.start_speed);
-        *self.damping.get_or_insert_with(|| {
-            let mut zeta = [0.0; MODAL_COUNT];
-            for (z, r) in zeta.iter_mut().zip(sim.damping_ratios(speed)) {
-                *z = r;
-            }
-            zeta
-        })
-    }
-
-    /// σH of the current state's tooth force \[Pa\] (0 without a gear pair).
-    fn contact_stress(&mut self) -> f64 {
-        let force = self.outputs().mesh_force;
-        match (&self.contact, self.sim.mesh()) {
-            (Some(c), Some(m)) => contact_stress(force, &m.geometry, &c.factors, &c.load).max(),
-            _ => 0.0,
-        }
-    }
-
-    /// σF of pinion and wheel for the current state's tooth force \[Pa\] (0 without a gear
-    /// pair).
-    fn root_stress(&mut self) -> [f64; 2] {
-        let force = self.outputs().mesh_force;
-        match (&self.root, self.sim.mesh()) {
-            (Some(r), Some(m)) => root_stress(force, &m.geometry, &r.factors, &r.load),
-            _ => [0.0; 2],
-        }
-    }
-
-    fn fatigue_safety(&mut self) -> f64 {
-        self.stress().1
-    }
-
-    /// The stress maxima and the lowest fatigue safety of the current state, from one pass
-    /// over the stations on the first read of either (then cached).
-    fn stress(&mut self) -> (StressMaxima, f64) {
-        if let Some(s) = self.stress {
-            return s;
-        }
-        let (maxima, fatigue) = self
-            .shaft_stress
-            .evaluate(&self.sim.displacements())
-            .unwrap_or_else(|e| panic!("rotor_fmu: the stations match the model: {e}"));
-        let s = (maxima, fatigue.state.safety);
-        self.stress = Some(s);
-        s
+        self.monitor.simulation()
     }
 }
 
@@ -468,7 +330,7 @@ mod tests {
     use super::state::STATE_HEADER;
     use super::*;
     use crate::gear::eccentric_mass::UnbalanceModel;
-    use crate::gear::mesh_stiffness::MeshModel;
+    use crate::spec::mesh_model::MeshModel;
     use fmi_export::BuildEnv;
 
     fn stepped_model() -> RotorFmu {
@@ -507,10 +369,10 @@ mod tests {
         let m = stepped_model();
         let mut bytes = Vec::new();
         m.save_state(&mut bytes);
-        let n = m.sim.model().dof_count();
+        let n = m.monitor.simulation().model().dof_count();
         assert_eq!(bytes.len(), encoded_state_len(n, 0));
         let decoded = decode_state(&bytes, n, 0).unwrap();
-        assert_eq!(&decoded, m.sim.state());
+        assert_eq!(&decoded, m.monitor.simulation().state());
         let mut again = Vec::new();
         encode_state(&decoded, &mut again);
         assert_eq!(again, bytes);
@@ -546,14 +408,22 @@ mod tests {
             m.do_step(0.0, 1e-4, &inputs).unwrap();
             let mut unused = Vec::new();
             m.checkpoint(&mut unused);
-            let start = m.sim.state().clone();
+            let start = m.monitor.simulation().state().clone();
             m.do_step(1e-4, 1e-4, &inputs).unwrap();
-            let stepped = m.sim.state().clone();
+            let stepped = m.monitor.simulation().state().clone();
             m.rollback(&unused).unwrap();
             assert!(unused.is_empty(), "the rotor keeps its own copy");
-            assert_eq!(m.sim.state(), &start, "reduction {reduction}");
+            assert_eq!(
+                m.monitor.simulation().state(),
+                &start,
+                "reduction {reduction}"
+            );
             m.do_step(1e-4, 1e-4, &inputs).unwrap();
-            assert_eq!(m.sim.state(), &stepped, "reduction {reduction}");
+            assert_eq!(
+                m.monitor.simulation().state(),
+                &stepped,
+                "reduction {reduction}"
+            );
         }
     }
 

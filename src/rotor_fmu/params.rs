@@ -9,12 +9,13 @@
 
 use super::variables::*;
 use crate::checks::Rule;
-use crate::error::Field;
 use crate::gear::eccentric_mass::UnbalanceModel;
-use crate::gear::mesh_stiffness::MeshModel;
 use crate::gear::tooth_strength::LoadFactors;
+use crate::monitor::ToothRating;
 use crate::simulation::SimulationOptions;
 use crate::solver::newmark::NewmarkParams;
+use crate::spec::error::Field;
+use crate::spec::mesh_model::MeshModel;
 use crate::spec::{
     BearingSpec, DiskSpec, DriveMode, DriveSpec, GearPairSpec, Material, RotorSpec, StageParams,
     UnbalanceSpec,
@@ -300,7 +301,7 @@ pub(super) fn changed_parameters(params: &ParameterValues) -> String {
 /// The ISO 6336 parameters (used with a `model.config` too): σ_Hlim \[Pa\], σ_Flim \[Pa\]
 /// and the load factors K_A, K_Hβ, K_Hα (each in [1, 1000]: a load factor of ISO 6336-1 is
 /// of order 1, and the root stress grows with their product, which must not overflow).
-pub(super) fn tooth_strength(p: &Params<'_>) -> Result<(f64, f64, LoadFactors), String> {
+pub(super) fn tooth_strength(p: &Params<'_>) -> Result<ToothRating, String> {
     let factor = |vr, name| {
         p.within(
             vr,
@@ -319,7 +320,11 @@ pub(super) fn tooth_strength(p: &Params<'_>) -> Result<(f64, f64, LoadFactors), 
             "gear.transverse_load_factor",
         )?,
     };
-    Ok((limit, bending_limit, load))
+    Ok(ToothRating {
+        load,
+        contact_limit: limit,
+        bending_limit,
+    })
 }
 
 /// The simulation options and the unified-strength parameters.

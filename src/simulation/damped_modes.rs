@@ -9,9 +9,9 @@ use faer::{Mat, c64};
 use super::reduced::ReducedPath;
 use super::setup::DENSE_MODAL_DOF;
 use super::{Path, Simulation};
+use crate::analysis::modal::{SpeedMode, classify, complex_modes};
 use crate::error::AnalysisError;
 use crate::gear::mesh::GearMesh;
-use crate::structure::modal::{SpeedMode, classify, complex_modes};
 
 impl Simulation {
     /// The damped modes at driver speed `speed` [rad/s], sorted by damped frequency, rigid

@@ -25,7 +25,7 @@ use std::cell::OnceCell;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::error::{AnalysisError, SpecError};
+use crate::error::AnalysisError;
 use crate::gear::backlash::{Backlash, ContactState};
 use crate::gear::eccentric_mass::UnbalanceModel;
 use crate::gear::mesh::GearMesh;
@@ -33,6 +33,7 @@ use crate::solver::banded::BlockLayout;
 use crate::solver::modal_reduction::ReductionBasis;
 use crate::solver::newmark::{NewmarkConstants, NewmarkParams};
 use crate::spec::DriveMode;
+use crate::spec::error::SpecError;
 use crate::structure::RotorModel;
 use crate::structure::rayleigh::Rayleigh;
 

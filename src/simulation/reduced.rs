@@ -19,6 +19,7 @@ use super::drive::{Drive, Loads};
 use super::driver::{FastStep, fast_step, gyro_fixed_point};
 use super::varying::{Varying, VaryingContext};
 use super::{Inputs, SimState, SolverKind, StepContext, StepError, System};
+use crate::analysis::modal::{RIGID_REL, complex_modes};
 use crate::dof::{self, global_dof};
 use crate::error::AnalysisError;
 use crate::gear::backlash::ContactState;
@@ -28,7 +29,6 @@ use crate::solver::kernels::{SubMatVec, axpy, dot};
 use crate::solver::modal_reduction::ReductionBasis;
 use crate::solver::newmark::NewmarkConstants;
 use crate::spec::{DriveMode, RotorSpec};
-use crate::structure::modal::{RIGID_REL, complex_modes};
 
 /// The reduced model and its per-(Δt, Ω) factorizations.
 #[derive(Debug, Clone)]

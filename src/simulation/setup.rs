@@ -15,6 +15,7 @@ use super::varying::Unbalance;
 use super::{
     InitialCondition, Inputs, Path, SetupError, SimState, Simulation, SimulationOptions, System,
 };
+use crate::analysis::modal::{complex_modes, undamped_modes};
 use crate::checks::Rule;
 use crate::dof::{self, global_dof};
 use crate::error::AnalysisError;
@@ -23,7 +24,6 @@ use crate::solver::banded::BlockBand;
 use crate::solver::modal_reduction::{ReductionBasis, Structure, reduction_basis};
 use crate::spec::{DriveMode, RotorSpec};
 use crate::structure::RotorModel;
-use crate::structure::modal::{complex_modes, undamped_modes};
 use crate::structure::rayleigh::Rayleigh;
 
 /// Full models up to this many DOF (64 elements per shaft) report the natural frequencies

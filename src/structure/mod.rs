@@ -1,4 +1,6 @@
-//! Global assembly of the shafts, disks, bearings, axial stops and load coupling.
+//! The constant structure: its elements (Timoshenko shafts, disks, bearings, axial stops,
+//! load coupling, Rayleigh damping) and their global assembly. The analyses on it (modes,
+//! harmonic response, statics, critical speeds, API 684) are `crate::analysis`.
 //!
 //! DOF numbering: node-major, nodes numbered along shaft 1 then shaft 2 ([`crate::dof`]).
 //! Each shaft's matrices are a band of half-width 10; the gear mesh adds one 12×12 coupling (rank 1) between the gear
@@ -9,25 +11,21 @@
 //!   M q̈ + (C + Ω·G) q̇ + K q = F,
 //! with Ω the driver speed [rad/s]; G already carries each shaft's signed speed ratio.
 
-pub mod api684;
 pub mod bearing;
-pub mod critical_map;
 pub mod cross_section;
 pub mod disk;
-pub mod harmonic;
 pub mod load_coupling;
-pub mod modal;
 pub mod rayleigh;
-pub mod statics;
 pub mod timoshenko;
 
 use faer::Mat;
 use nalgebra::SMatrix;
 
 use crate::dof::{self, NODE_DOF, global_dof};
-use crate::error::{AnalysisError, SpecError};
+use crate::error::AnalysisError;
 use crate::gear::mesh::GearMesh;
 use crate::solver::dense_lu;
+use crate::spec::error::SpecError;
 use crate::spec::{DriveMode, LoadCouplingSpec, RotorSpec};
 use bearing::{axial_stop_matrices, bearing_matrices};
 use disk::Disk;

@@ -17,8 +17,8 @@ use std::f64::consts::{PI, TAU};
 use helical_gear_rotor::RotorSpec;
 use helical_gear_rotor::gear::backlash::{Backlash, ContactState};
 use helical_gear_rotor::gear::eccentric_mass::UnbalanceModel;
-use helical_gear_rotor::gear::geometry::{GearGeometry, GearParams};
 use helical_gear_rotor::simulation::{Inputs, Simulation, SimulationOptions, SolverKind};
+use helical_gear_rotor::spec::gear_geometry::{GearGeometry, GearParams};
 use helical_gear_rotor::spec::{
     BearingSpec, DiskSpec, DriveMode, DriveSpec, GearPairSpec, LoadCouplingSpec, Material,
     ShaftSpec,

@@ -13,10 +13,10 @@ use std::f64::consts::PI;
 use faer::prelude::Solve;
 use faer::{Mat, c64};
 use helical_gear_rotor::RotorSpec;
+use helical_gear_rotor::analysis::modal::log_decrement;
 use helical_gear_rotor::gear::eccentric_mass::UnbalanceModel;
 use helical_gear_rotor::simulation::{Inputs, Simulation, SimulationOptions};
 use helical_gear_rotor::spec::{BearingSpec, Material, ShaftSpec};
-use helical_gear_rotor::structure::modal::log_decrement;
 
 /// One 0.8 m, r = 20 mm steel shaft of 8 elements on undamped end supports (lateral 1e7,
 /// axial 1e8 N/m, torsional 1e4 N·m/rad to ground): no gear, no discrete damping, so its
@@ -267,7 +267,7 @@ fn log_decrement_is_the_free_decay_of_the_mode() {
 /// bandwidth of a single-DOF response 1/√((1 − r²)² + (2ζr)²), found here by bisection.
 #[test]
 fn api684_margins_by_hand() {
-    use helical_gear_rotor::structure::api684::{
+    use helical_gear_rotor::analysis::api684::{
         Position, amplification_factor, required_margin, separation,
     };
     let close = |a: Option<f64>, b: f64| (a.unwrap() - b).abs() < 1e-12;

@@ -2,7 +2,7 @@
 //! (ISO 21771:2007 formulas written out step by step in each test, in mm and
 //! degrees) and against published worked examples.
 
-use helical_gear_rotor::gear::geometry::*;
+use helical_gear_rotor::spec::gear_geometry::*;
 use std::f64::consts::PI;
 
 fn rel(a: f64, b: f64) -> f64 {

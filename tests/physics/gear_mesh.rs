@@ -6,9 +6,9 @@
 
 use std::f64::consts::PI;
 
-use helical_gear_rotor::gear::geometry::Hand;
+use helical_gear_rotor::analysis::modal::{rotor_modes_at_speed, undamped_modes};
 use helical_gear_rotor::gear::mesh::GearMesh;
-use helical_gear_rotor::structure::modal::{rotor_modes_at_speed, undamped_modes};
+use helical_gear_rotor::spec::gear_geometry::Hand;
 use helical_gear_rotor::{RotorModel, RotorSpec};
 use nalgebra::{SMatrix, SVector, Vector3};
 

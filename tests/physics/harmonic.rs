@@ -6,6 +6,7 @@
 use std::f64::consts::PI;
 
 use faer::c64;
+use helical_gear_rotor::analysis::harmonic::{HarmonicDamping, HarmonicError, HarmonicModel};
 use helical_gear_rotor::dof::{self, global_dof};
 use helical_gear_rotor::gear::eccentric_mass::UnbalanceModel;
 use helical_gear_rotor::simulation::{Simulation, SimulationOptions};
@@ -13,7 +14,6 @@ use helical_gear_rotor::spec::{
     BearingSpec, DiskSpec, DriveMode, Material, RotorSpec, ShaftSpec, UnbalanceSpec,
 };
 use helical_gear_rotor::structure::cross_section::Section;
-use helical_gear_rotor::structure::harmonic::{HarmonicDamping, HarmonicError, HarmonicModel};
 use helical_gear_rotor::structure::rayleigh::Rayleigh;
 
 const RPM: f64 = PI / 30.0;
@@ -349,7 +349,7 @@ fn the_torque_driven_mode_is_refused() {
 /// mesh couples into the orbit, ζ = 0.008) 2.7e-3 off.
 #[test]
 fn unbalance_response_peaks_at_the_critical_speeds() {
-    use helical_gear_rotor::structure::modal::{ModeKind, critical_speeds};
+    use helical_gear_rotor::analysis::modal::{ModeKind, critical_speeds};
     let spec = RotorSpec::paper();
     let h = HarmonicModel::new(&spec, HarmonicDamping::default()).unwrap();
     let node = spec.gear_pair.as_ref().unwrap().gear1_node;

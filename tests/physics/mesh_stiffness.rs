@@ -4,8 +4,10 @@
 //! single/double contact, integer contact ratios); the table model and its
 //! loaders.
 
-use helical_gear_rotor::gear::geometry::*;
 use helical_gear_rotor::gear::mesh_stiffness::*;
+use helical_gear_rotor::spec::gear_geometry::*;
+use helical_gear_rotor::spec::mesh_model::*;
+use helical_gear_rotor::spec::mesh_table::*;
 use std::f64::consts::PI;
 
 const TWO_PI: f64 = 2.0 * PI;

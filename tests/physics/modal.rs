@@ -5,11 +5,11 @@
 
 use std::f64::consts::PI;
 
-use helical_gear_rotor::spec::{BearingSpec, DiskSpec, Material, RotorSpec, ShaftSpec};
-use helical_gear_rotor::structure::RotorModel;
-use helical_gear_rotor::structure::modal::{
+use helical_gear_rotor::analysis::modal::{
     ModeKind, Whirl, mode_kind, rotor_modes_at_speed, undamped_modes,
 };
+use helical_gear_rotor::spec::{BearingSpec, DiskSpec, Material, RotorSpec, ShaftSpec};
+use helical_gear_rotor::structure::RotorModel;
 
 fn single_shaft(
     material: Material,
@@ -291,7 +291,7 @@ fn modes_at_speed_at_rest_equal_undamped_modes() {
 fn jeffcott_critical_speed_equals_its_natural_frequency() {
     // A central disk does not tilt in its first mode, so gyroscopics leave it at the
     // Jeffcott value: critical speed [rpm] = 60·√(48EI/(mL³))/2π (within 1 %).
-    use helical_gear_rotor::structure::modal::critical_speeds;
+    use helical_gear_rotor::analysis::modal::critical_speeds;
     let (model, f) = jeffcott(0.01, 0.02);
     let crit = critical_speeds(&model, None, (100.0, 4000.0), 1.0, 4, 9).unwrap();
     let lateral: Vec<_> = crit

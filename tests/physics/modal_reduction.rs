@@ -240,8 +240,8 @@ fn reduced_divergence_is_reported_and_the_state_kept() {
 fn large_full_models_take_their_frequencies_from_a_ritz_basis() {
     // 66 elements per shaft (804 DOF): above the dense-analysis limit of 780 DOF. Second
     // method: the dense gyroscopic analysis of the same matrices (no unbalance masses).
+    use helical_gear_rotor::analysis::modal::rotor_modes_at_speed;
     use helical_gear_rotor::gear::eccentric_mass::UnbalanceModel;
-    use helical_gear_rotor::structure::modal::rotor_modes_at_speed;
     let spec = RotorSpec::from_stage(&StageParams {
         shaft_elements: 66,
         ..StageParams::paper()

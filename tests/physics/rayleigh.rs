@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 
-use helical_gear_rotor::structure::modal::rotor_modes_at_speed;
+use helical_gear_rotor::analysis::modal::rotor_modes_at_speed;
 use helical_gear_rotor::structure::rayleigh::Rayleigh;
 use helical_gear_rotor::{RotorModel, RotorSpec};
 

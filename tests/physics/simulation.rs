@@ -7,12 +7,12 @@
 use std::f64::consts::PI;
 
 use helical_gear_rotor::RotorSpec;
+use helical_gear_rotor::analysis::modal::undamped_modes;
 use helical_gear_rotor::gear::eccentric_mass::UnbalanceModel;
 use helical_gear_rotor::simulation::{
     InitialCondition, Inputs, SimState, Simulation, SimulationOptions, SolverKind, StepError,
 };
 use helical_gear_rotor::solver::newmark::{NewmarkConstants, NewmarkParams};
-use helical_gear_rotor::structure::modal::undamped_modes;
 
 const RPM: f64 = PI / 30.0;
 
@@ -610,7 +610,7 @@ fn natural_frequencies_are_those_of_the_coupled_system_at_the_start_speed() {
     // Second method: the modal module on the same matrices (no unbalance masses, so the
     // simulation's mass matrix is the model's): at rest the symmetric problem, at speed the
     // gyroscopic one.
-    use helical_gear_rotor::structure::modal::{rotor_modes_at_speed, undamped_modes};
+    use helical_gear_rotor::analysis::modal::{rotor_modes_at_speed, undamped_modes};
     let options = SimulationOptions {
         unbalance_model: UnbalanceModel::None,
         ..SimulationOptions::default()

@@ -1,5 +1,5 @@
-//! Static analysis (`src/structure/statics.rs`) and the undamped critical speed map
-//! (`src/structure/critical_map.rs`), each against an independent reference: the
+//! Static analysis (`src/analysis/statics.rs`) and the undamped critical speed map
+//! (`src/analysis/critical_map.rs`), each against an independent reference: the
 //! simulation's own start, conservation (equilibrium of each shaft), the strain recovery
 //! of `strength/shaft.rs`, the simply supported Timoshenko beam, the beam-theory hand
 //! values of the paper's standstill case (`tests/physics/shaft_stress.rs`, `standstill_hand`), the
@@ -8,17 +8,17 @@
 
 use std::f64::consts::PI;
 
+use helical_gear_rotor::analysis::critical_map::{
+    SyncCritical, critical_speed_map, synchronous_critical_speeds, with_isotropic_bearings,
+};
+use helical_gear_rotor::analysis::modal::{ModeKind, Whirl, critical_speeds};
+use helical_gear_rotor::analysis::statics::{
+    NodalForce, StaticAnalysis, StaticLoads, Support, static_analysis,
+};
 use helical_gear_rotor::spec::{
     AxialStopSpec, BearingSpec, DriveSpec, Material, RotorSpec, ShaftSpec,
 };
 use helical_gear_rotor::strength::shaft::{element_displacements, section_resultants};
-use helical_gear_rotor::structure::critical_map::{
-    SyncCritical, critical_speed_map, synchronous_critical_speeds, with_isotropic_bearings,
-};
-use helical_gear_rotor::structure::modal::{ModeKind, Whirl, critical_speeds};
-use helical_gear_rotor::structure::statics::{
-    NodalForce, StaticAnalysis, StaticLoads, Support, static_analysis,
-};
 use helical_gear_rotor::{RotorModel, Simulation, SimulationOptions};
 use nalgebra::Vector3;
 

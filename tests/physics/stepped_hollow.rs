@@ -9,10 +9,10 @@
 
 use std::f64::consts::PI;
 
+use helical_gear_rotor::analysis::modal::undamped_modes;
 use helical_gear_rotor::dof::{self, NODE_DOF};
 use helical_gear_rotor::spec::{BearingSpec, ElementSpec, Material, RotorSpec, ShaftSpec};
 use helical_gear_rotor::structure::RotorModel;
-use helical_gear_rotor::structure::modal::undamped_modes;
 
 fn pinned(elements: Vec<ElementSpec>) -> RotorSpec {
     let n = elements.len();

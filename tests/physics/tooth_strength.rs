@@ -13,11 +13,11 @@
 
 use crate::support::*;
 
-use helical_gear_rotor::gear::geometry::{GearGeometry, GearParams};
 use helical_gear_rotor::gear::root_stress::{
     BendingFactors, LoadPoint, RootSection, VirtualGear, root_stress,
 };
 use helical_gear_rotor::gear::tooth_strength::{ContactFactors, LoadFactors, contact_stress};
+use helical_gear_rotor::spec::gear_geometry::{GearGeometry, GearParams};
 use std::f64::consts::PI;
 
 const TORQUE: f64 = 126.0;

@@ -1,8 +1,11 @@
-//! The library's module graph has no cycle, and the physics never reaches the FMI layer.
-//! Every `crate::…`, `super::…` and `child::…` path of a module (comments and test
-//! modules left out) is an edge to the module that path names. A module and its own
-//! submodules may use each other (a parent holds what its children share); any other
-//! cycle, between siblings or across folders, fails.
+//! The library's module graph has no cycle, its folders' graph has none either, and the
+//! physics never reaches the FMU adapter or the FMI runtime. Every `crate::…`, `super::…`
+//! and `child::…` path of a module (comments and test modules left out) is an edge to the
+//! module that path names. A module and its own submodules may use each other (a parent
+//! holds what its children share); any other cycle, between siblings or across folders,
+//! fails. At the folder level (`spec`, `structure`, `gear`, …: every module collapsed into
+//! its top-level folder, a file at the root being a folder of its own) no cycle is allowed
+//! at all: each folder is a layer that uses only the layers below it.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -179,6 +182,25 @@ fn foreign_cycles(graph: &BTreeMap<String, BTreeSet<String>>) -> Vec<Vec<String>
         .collect()
 }
 
+/// The graph of the top-level folders: an edge a → b for every module edge from a module
+/// of folder a to one of folder b ≠ a.
+fn folder_graph(graph: &BTreeMap<String, BTreeSet<String>>) -> BTreeMap<String, BTreeSet<String>> {
+    let folder = |m: &str| m.split("::").next().unwrap_or("").to_owned();
+    let mut out: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for (m, edges) in graph {
+        let a = folder(m);
+        out.entry(a.clone()).or_default();
+        for e in edges {
+            let b = folder(e);
+            if b != a {
+                out.entry(a.clone()).or_default().insert(b.clone());
+                out.entry(b).or_default();
+            }
+        }
+    }
+    out
+}
+
 #[test]
 fn the_module_graph_has_no_cycle() {
     let bad = foreign_cycles(&graph());
@@ -186,26 +208,37 @@ fn the_module_graph_has_no_cycle() {
 }
 
 #[test]
-fn the_physics_never_reaches_the_fmi_layer() {
+fn the_folder_graph_has_no_cycle() {
+    let folders = folder_graph(&graph());
+    let bad = cycles(&folders);
+    assert!(
+        bad.is_empty(),
+        "folder cycles: {bad:?} (folder graph: {folders:?})"
+    );
+}
+
+#[test]
+fn the_physics_never_reaches_the_fmu() {
     let graph = graph();
     for (m, edges) in &graph {
-        if m.starts_with("fmi") || m.starts_with("rotor_fmu") || m.is_empty() {
+        if m.starts_with("rotor_fmu") || m.is_empty() {
             continue;
         }
         for e in edges {
             assert!(
-                !e.starts_with("fmi") && !e.starts_with("rotor_fmu"),
-                "{m} uses {e}: the physics must not know the FMI layer"
+                !e.starts_with("rotor_fmu"),
+                "{m} uses {e}: the physics must not know the FMU adapter"
             );
         }
     }
-    for (m, edges) in graph.iter().filter(|(m, _)| m.starts_with("fmi")) {
-        for e in edges {
-            assert!(
-                e.starts_with("fmi") || e == "checks",
-                "{m} uses {e}: the generic FMI layer must not know the rotor"
-            );
+    for (m, text) in modules() {
+        if m.starts_with("rotor_fmu") {
+            continue;
         }
+        assert!(
+            paths(&code(&text), "fmi_export::").is_empty(),
+            "{m} names fmi_export: only the adapter rotor_fmu may use the FMI runtime"
+        );
     }
 }
 
@@ -230,6 +263,12 @@ fn a_cycle_across_folders_is_found_and_a_family_is_not() {
     assert_eq!(foreign_cycles(&across).len(), 1);
     let siblings = edges(&[("a::x", "a::y"), ("a::y", "a::x")]);
     assert_eq!(foreign_cycles(&siblings).len(), 1);
+    // Two folders using each other through different files: no module cycle, but a folder
+    // cycle.
+    let layers = edges(&[("spec", "gear::geometry"), ("gear::mesh", "spec")]);
+    assert!(foreign_cycles(&layers).is_empty());
+    assert_eq!(cycles(&folder_graph(&layers)).len(), 1);
+    assert!(cycles(&folder_graph(&family)).is_empty());
     let text = code("use crate::a::Y; // crate::c");
     assert_eq!(paths(&text, "crate::"), [vec!["a", "Y"]]);
 }

@@ -5,7 +5,7 @@
 
 use std::f64::consts::TAU as TWO_PI;
 
-use crate::gear::geometry::GearGeometry;
+use crate::spec::gear_geometry::GearGeometry;
 
 /// Contact-line geometry on the plane of action (see module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]

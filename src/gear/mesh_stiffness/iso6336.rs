@@ -5,8 +5,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::MeshError;
-use crate::gear::geometry::GearGeometry;
+use crate::spec::GearPairSpec;
+use crate::spec::gear_geometry::GearGeometry;
+use crate::spec::mesh_model::MeshError;
 
 /// 1 N/(mm·µm) expressed in SI (N/m per m of face width = N/m²).
 pub const N_PER_MM_UM: f64 = 1.0e9;
@@ -26,6 +27,16 @@ pub struct IsoStiffnessOptions {
     pub c_m: f64,
     /// Gear blank factor CR [-] (1 for solid disk gears).
     pub c_r: f64,
+}
+
+impl IsoStiffnessOptions {
+    /// The options of `pair`: the low-load correction at its `nominal_torque`.
+    pub fn of_pair(pair: &GearPairSpec) -> Self {
+        IsoStiffnessOptions {
+            nominal_torque: pair.nominal_torque,
+            ..IsoStiffnessOptions::default()
+        }
+    }
 }
 
 impl Default for IsoStiffnessOptions {

@@ -5,10 +5,10 @@
 use faer::Mat;
 
 use super::{Structure, reduction_basis};
+use crate::analysis::modal::undamped_modes;
 use crate::solver::banded::BlockBand;
 use crate::spec::RotorSpec;
 use crate::structure::RotorModel;
-use crate::structure::modal::undamped_modes;
 
 #[test]
 fn basis_spans_the_lowest_modes_and_the_static_responses() {

@@ -1,14 +1,24 @@
-//! Rotor specification: the two-shaft helical stage as data (serde/JSON), with validation.
+//! Rotor specification: the two-shaft helical stage as data (serde/JSON), with validation,
+//! below the physics that uses it: the gear pair's data are its tooth geometry
+//! ([`gear_geometry`], ISO 21771: the parameters and what follows from them, which the
+//! validation needs to refuse a pair that cannot mesh) and its mesh stiffness model
+//! ([`mesh_model`], [`mesh_table`]).
 //!
 //! Node numbers in the specification are **1-based and global**, as in the paper:
 //! shaft 1 holds nodes 1..=n1+1, shaft 2 the next n2+1 nodes. All quantities are SI.
 
+pub mod error;
+pub mod gear_geometry;
+pub mod mesh_model;
+pub mod mesh_table;
+
 use serde::{Deserialize, Serialize};
 
 use crate::checks::Rule;
-use crate::error::{Field, SpecError};
-use crate::gear::geometry::{GearGeometry, GearParams};
-use crate::gear::mesh_stiffness::{IsoStiffnessOptions, MeshModel, validate_table};
+use error::{Field, SpecError};
+use gear_geometry::{GearGeometry, GearParams};
+use mesh_model::MeshModel;
+use mesh_table::validate_table;
 
 /// Isotropic linear-elastic shaft material.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -380,14 +390,6 @@ impl GearPairSpec {
             validate_table(points)?;
         }
         Ok(model)
-    }
-
-    /// ISO 6336-1 options of the pair: the low-load correction at `nominal_torque`.
-    pub fn iso_options(&self) -> IsoStiffnessOptions {
-        IsoStiffnessOptions {
-            nominal_torque: self.nominal_torque,
-            ..IsoStiffnessOptions::default()
-        }
     }
 
     /// The paper's pair (Tables 1–2; docs/model.md#the-papers-case) at nodes 5 and 14.

@@ -20,12 +20,12 @@
 
 use nalgebra::{SVector, Vector6};
 
-use super::bearing::{axial_stop_matrices, bearing_matrices};
-use super::load_coupling::load_coupling_matrices;
-use super::{RotorModel, drive_coupling, dynamometer_coupling};
 use crate::dof::{NODE_DOF, global_dof};
 use crate::error::AnalysisError;
 use crate::strength::section::Resultants;
+use crate::structure::bearing::{axial_stop_matrices, bearing_matrices};
+use crate::structure::load_coupling::load_coupling_matrices;
+use crate::structure::{RotorModel, drive_coupling, dynamometer_coupling};
 
 /// A static external load at a node: (Fx, Fy, Fz) \[N\] and (Mx, My, Mz) \[N·m\], model frame.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -16,10 +16,11 @@
 use faer::{Mat, MatRef, c64};
 use nalgebra::{Complex, DMatrix};
 
-use super::RotorModel;
 use super::modal::{ModeKind, RIGID_REL, Whirl, classify};
-use crate::error::{AnalysisError, SpecError};
+use crate::error::AnalysisError;
 use crate::spec::RotorSpec;
+use crate::spec::error::SpecError;
+use crate::structure::RotorModel;
 
 /// One synchronous critical speed.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -17,11 +17,12 @@ use faer::linalg::solvers::Solve;
 use faer::{Mat, c64};
 use thiserror::Error;
 
+use crate::analysis::modal::undamped_modes;
 use crate::dof::{self, NODE_DOF, global_dof};
-use crate::error::{AnalysisError, SpecError};
+use crate::error::AnalysisError;
+use crate::spec::error::SpecError;
 use crate::spec::{DriveMode, RotorSpec};
 use crate::structure::RotorModel;
-use crate::structure::modal::undamped_modes;
 use crate::structure::rayleigh::Rayleigh;
 
 /// Which Rayleigh damping the harmonic system carries (the discrete dampers and the mesh

@@ -3,9 +3,9 @@
 
 use std::f64::consts::TAU as TWO_PI;
 
-use super::MeshError;
+use super::mesh_model::MeshError;
 
-/// Validate a stiffness table (see [`MeshModel::Table`](super::MeshModel::Table)).
+/// Validate a stiffness table (see [`MeshModel::Table`](super::mesh_model::MeshModel::Table)).
 pub fn validate_table(points: &[(f64, f64)]) -> Result<(), MeshError> {
     if points.len() < 2 {
         return Err(MeshError::TooFewPoints {

@@ -15,6 +15,7 @@
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+
 use thiserror::Error;
 
 /// Hand of a helical gear.
@@ -86,7 +87,8 @@ impl GearParams {
     }
 }
 
-/// Errors from [`GearGeometry::new`]. Each names the offending field and value.
+/// Errors from [`GearGeometry::new`], an
+/// impossible tooth geometry (ISO 21771). Each names the offending field and value.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum GearError {
     /// `normal_module` is not a finite positive number.
