@@ -1,6 +1,6 @@
 //! The full model's fast step, in Newmark's acceleration form (Hughes, *The Finite Element
 //! Method*, §9.1): with the predictors q̃ = q + Δt q̇ + Δt²(½ − β) q̈ and
-//! ṽ = q̇ + Δt(1 − γ) q̈,
+//! ṽ = q̇ + Δt(1 − γ) q̈ ([`Predictor`], the reduced path's as well),
 //!   (M + γΔt C + βΔt² K) q̈_{n+1} = F − C ṽ − K q̃   (all at t_{n+1}).
 //! The constant part M*0 = M0 + γΔt (C0 + Ω_c G) + βΔt² K0 (`constant.rs`) is factored per
 //! (Δt, Ω_c) with Z = M*0⁻¹ B and BᵀZ (`cache.rs`); each step is one banded solve
@@ -16,7 +16,7 @@ use super::{SimState, SolverKind, StepContext, StepError, System};
 use crate::dof;
 use crate::gear::eccentric_mass::UnbalanceModel;
 use crate::solver::banded::{BlockBand, BlockBandLu};
-use crate::solver::newmark::NewmarkConstants;
+use crate::solver::newmark::Predictor;
 
 /// The full finite-element model's solver: its factorizations and work vectors.
 #[derive(Debug, Clone)]
@@ -191,26 +191,23 @@ impl FullPath {
     fn cache_index(
         &mut self,
         sys: &System,
-        nc: &NewmarkConstants,
+        p: &Predictor,
         omega: f64,
         time: f64,
     ) -> Result<usize, StepError> {
-        if let Some(i) = self.cache.find(nc.dt, omega) {
+        if let Some(i) = self.cache.find(p.dt, omega) {
             return Ok(i);
         }
-        let factors = factorize(sys, nc, omega, self.rank, time)?;
-        Ok(self.cache.insert(nc.dt, omega, factors))
+        let factors = factorize(sys, p, omega, self.rank, time)?;
+        Ok(self.cache.insert(p.dt, omega, factors))
     }
 }
 
 impl FastStep for FullPath {
     fn attempt(&mut self, ctx: &StepContext<'_>, omega_c: f64) -> Result<bool, StepError> {
         let (sys, st, step) = (ctx.sys, ctx.state, ctx.step);
-        let (nc, next) = (&step.nc, &step.next);
-        let ci = self.cache_index(sys, nc, omega_c, st.time)?;
-        let (dt, gamma, beta) = (nc.dt, sys.options.newmark.gamma, sys.options.newmark.beta);
-        let (c_q, c_v) = (dt * dt * (0.5 - beta), dt * (1.0 - gamma));
-        let (bdt2, gdt) = (beta * dt * dt, gamma * dt);
+        let (p, next) = (&step.predictor, &step.next);
+        let ci = self.cache_index(sys, p, omega_c, st.time)?;
         let k = &sys.constant;
         let w = &mut self.work;
         let rhs = &mut w.rhs;
@@ -221,8 +218,7 @@ impl FastStep for FullPath {
                 .zip(st.q.iter().zip(&st.qd))
                 .zip(&st.qdd)
         {
-            *qt = q + dt * qd + c_q * qdd;
-            *vt = qd + c_v * qdd;
+            (*qt, *vt) = p.predict(q, qd, qdd);
             *f = 0.0;
         }
         sys.drive.add_loads(&sys.drive.solver, next, rhs);
@@ -241,7 +237,7 @@ impl FastStep for FullPath {
         for (e, idx) in w.varying.ecc_state.iter_mut().zip(&k.ecc_idx) {
             *e = [w.qt[idx[3]], w.vt[idx[3]], st.q[idx[3]]];
         }
-        let vctx = VaryingContext::of(ctx, bdt2, gdt);
+        let vctx = VaryingContext::of(ctx, p.bdt2, p.gdt);
         let load = w.varying.fill(&vctx, mesh_pred);
         if let Some(m) = mesh {
             for (&i, &v) in k.mesh_idx.iter().zip(m.v.iter()) {
@@ -260,17 +256,14 @@ impl FastStep for FullPath {
         }
         // The work vectors are taken out for the solve and always put back.
         let mut acc = std::mem::take(&mut self.work.rhs);
-        let settled = self.accelerations(sys, ci, &mut acc, gdt * d_omega, st.time);
+        let settled = self.accelerations(sys, ci, &mut acc, p.gdt * d_omega, st.time);
         self.work.rhs = acc;
         if !settled? {
             return Ok(false);
         }
         // q_{n+1} = q̃ + βΔt² q̈_{n+1}, q̇_{n+1} = ṽ + γΔt q̈_{n+1}, in place.
         let w = &mut self.work;
-        for ((q, v), &acc) in w.qt.iter_mut().zip(w.vt.iter_mut()).zip(&w.rhs) {
-            *q += bdt2 * acc;
-            *v += gdt * acc;
-        }
+        p.correct(&mut w.qt, &mut w.vt, &w.rhs);
         Ok(true)
     }
 }
@@ -278,18 +271,17 @@ impl FastStep for FullPath {
 /// The factorization of M*0 at (Δt, Ω) with Z = M*0⁻¹ B, its row ranges and BᵀZ.
 fn factorize(
     sys: &System,
-    nc: &NewmarkConstants,
+    p: &Predictor,
     omega: f64,
     r: usize,
     time: f64,
 ) -> Result<Factorization, StepError> {
     let k = &sys.constant;
-    let (dt, gamma, beta) = (nc.dt, sys.options.newmark.gamma, sys.options.newmark.beta);
     let mut c_eff = k.c0.clone();
     c_eff.add_scaled(omega, &k.g);
     let mut mstar = k.m0.clone();
-    mstar.add_scaled(gamma * dt, &c_eff);
-    mstar.add_scaled(beta * dt * dt, &k.k0);
+    mstar.add_scaled(p.gdt, &c_eff);
+    mstar.add_scaled(p.bdt2, &k.k0);
     let lu = mstar.lu().ok_or(StepError::Singular { time })?;
     let n = k.perm.len();
     let mut z = basis(sys, r);

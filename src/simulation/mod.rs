@@ -31,7 +31,7 @@ use crate::gear::eccentric_mass::UnbalanceModel;
 use crate::gear::mesh::GearMesh;
 use crate::solver::banded::BlockLayout;
 use crate::solver::modal_reduction::ReductionBasis;
-use crate::solver::newmark::{NewmarkConstants, NewmarkParams};
+use crate::solver::newmark::{NewmarkConstants, NewmarkParams, Predictor};
 use crate::spec::DriveMode;
 use crate::structure::RotorModel;
 use crate::structure::rayleigh::Rayleigh;
@@ -325,10 +325,12 @@ enum Path {
     Reduced(Box<ReducedPath>),
 }
 
-/// One internal step from the state at t_n: Newmark constants, and the driver angle,
-/// inputs, time and number at t_{n+1}.
+/// One internal step from the state at t_n: Newmark constants (increment form, dense
+/// reference) and predictor (acceleration form, fast paths), and the driver angle, inputs,
+/// time and number at t_{n+1}.
 struct Step {
     nc: NewmarkConstants,
+    predictor: Predictor,
     angle: f64,
     next: Inputs,
     time: f64,
@@ -695,8 +697,10 @@ impl Simulation {
         self.physical.take();
         let st = &self.state;
         let inp = st.inputs;
+        let newmark = self.sys.options.newmark;
         let step = Step {
-            nc: NewmarkConstants::new(h, self.sys.options.newmark),
+            nc: NewmarkConstants::new(h, newmark),
+            predictor: Predictor::new(h, newmark),
             angle: st.driver_angle + inp.speed * h + 0.5 * inp.speed_rate * h * h,
             next: Inputs {
                 torque: inp.torque + inp.torque_rate * h,

@@ -26,7 +26,7 @@ use crate::gear::eccentric_mass::{NODE_DOFS, UnbalanceModel};
 use crate::solver::banded::BlockBand;
 use crate::solver::kernels::{SubMatVec, axpy, dot};
 use crate::solver::modal_reduction::ReductionBasis;
-use crate::solver::newmark::NewmarkConstants;
+use crate::solver::newmark::Predictor;
 use crate::spec::{DriveMode, RotorSpec};
 use crate::structure::modal::{RIGID_REL, complex_modes};
 
@@ -481,33 +481,20 @@ impl ReducedPath {
     }
 
     /// Index of the factorization for (Δt, Ω), computing it if needed.
-    fn cache_index(
-        &mut self,
-        nc: &NewmarkConstants,
-        omega: f64,
-        newmark: (f64, f64),
-        time: f64,
-    ) -> Result<usize, StepError> {
-        if let Some(i) = self.cache.find(nc.dt, omega) {
+    fn cache_index(&mut self, p: &Predictor, omega: f64, time: f64) -> Result<usize, StepError> {
+        if let Some(i) = self.cache.find(p.dt, omega) {
             return Ok(i);
         }
-        let factors = self.factorize(nc, omega, newmark, time)?;
-        Ok(self.cache.insert(nc.dt, omega, factors))
+        let factors = self.factorize(p, omega, time)?;
+        Ok(self.cache.insert(p.dt, omega, factors))
     }
 
     /// P = (I + γΔt C̃ + βΔt² K̃)⁻¹ at (Δt, Ω) with its products.
-    fn factorize(
-        &self,
-        nc: &NewmarkConstants,
-        omega: f64,
-        (gamma, beta): (f64, f64),
-        time: f64,
-    ) -> Result<Factors, StepError> {
+    fn factorize(&self, pred: &Predictor, omega: f64, time: f64) -> Result<Factors, StepError> {
         let r = self.r;
-        let dt = nc.dt;
         let ceff = DMatrix::from_fn(r, r, |i, j| self.c0[j * r + i] + omega * self.g[j * r + i]);
         let kr = DMatrix::from_fn(r, r, |i, j| self.k[j * r + i]);
-        let mstar = DMatrix::identity(r, r) + &ceff * (gamma * dt) + &kr * (beta * dt * dt);
+        let mstar = DMatrix::identity(r, r) + &ceff * pred.gdt + &kr * pred.bdt2;
         let p = mstar
             .lu()
             .try_inverse()
@@ -666,20 +653,13 @@ impl FastStep for ReducedPath {
     /// η̈ = W(y0 − ΔΩ PG̃ (ṽ + γΔt η̈)) by fixed-point iteration, W the Woodbury correction.
     fn attempt(&mut self, ctx: &StepContext<'_>, omega_c: f64) -> Result<bool, StepError> {
         let (sys, st, step) = (ctx.sys, ctx.state, ctx.step);
-        let (nc, next) = (&step.nc, &step.next);
-        let (gamma, beta) = (sys.options.newmark.gamma, sys.options.newmark.beta);
-        let ci = self.cache_index(nc, omega_c, (gamma, beta), st.time)?;
+        let (p, next) = (&step.predictor, &step.next);
+        let ci = self.cache_index(p, omega_c, st.time)?;
         let r = self.r;
-        let dt = nc.dt;
-        let (c_q, c_v) = (dt * dt * (0.5 - beta), dt * (1.0 - gamma));
-        let (bdt2, gdt) = (beta * dt * dt, gamma * dt);
         let modal = &st.modal;
         let (eta, etad, etadd) = (&modal[..r], &modal[r..2 * r], &modal[2 * r..]);
         let w = &mut self.work;
-        for i in 0..r {
-            w.qt[i] = eta[i] + dt * etad[i] + c_q * etadd[i];
-            w.vt[i] = etad[i] + c_v * etadd[i];
-        }
+        p.predict_into(eta, etad, etadd, &mut w.qt, &mut w.vt);
         let loads = &self.loads;
         let load = |l: usize| &loads[l * r..(l + 1) * r];
         let mesh_pred = self
@@ -689,7 +669,7 @@ impl FastStep for ReducedPath {
             let row = load(self.ecc_col + 4 * u + 3);
             *e = [dot(row, &w.qt), dot(row, &w.vt), dot(row, eta)];
         }
-        let vctx = VaryingContext::of(ctx, bdt2, gdt);
+        let vctx = VaryingContext::of(ctx, p.bdt2, p.gdt);
         let mesh_load = w.varying.fill(&vctx, mesh_pred);
         // y0 = P g − A η̃ − B ṽ = −[A | B | P·loads]·[η̃, ṽ, −g].
         let (cq, cg) = w.coef.split_at_mut(2 * r);
@@ -734,14 +714,14 @@ impl FastStep for ReducedPath {
         }
         // The work vectors are taken out for the solve and always put back.
         let mut y = std::mem::take(&mut self.work.y);
-        let settled = self.accelerations(ci, &mut y, gdt * d_omega, st.time);
+        let settled = self.accelerations(ci, &mut y, p.gdt * d_omega, st.time);
         self.work.y = y;
         if !settled? {
             return Ok(false);
         }
         let w = &mut self.work;
         for i in 0..r {
-            w.dq[i] = dt * etad[i] + c_q * etadd[i] + bdt2 * w.y[i];
+            w.dq[i] = p.increment(etad[i], etadd[i], w.y[i]);
         }
         Ok(true)
     }

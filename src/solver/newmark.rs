@@ -9,7 +9,10 @@
 //! the large a0·M·q terms out of the right-hand side and so loses no digits to
 //! cancellation): K̄ Δq = F_{n+1} − K q_n + M(a2 q̇ + a3 q̈) + C(a4 q̇ + a5 q̈) with
 //! K̄ = K + a0 M + a1 C, then q̈_{n+1} = a0 Δq − a2 q̇ − a3 q̈ and
-//! q̇_{n+1} = q̇ + a6 q̈ + a7 q̈_{n+1}.
+//! q̇_{n+1} = q̇ + a6 q̈ + a7 q̈_{n+1} ([`NewmarkConstants`], the dense reference's step).
+//!
+//! The fast paths take the acceleration form instead ([`Predictor`]): the predictors q̃, ṽ
+//! from the state at t_n, one solve for q̈_{n+1}, then the correctors.
 
 use serde::{Deserialize, Serialize};
 
@@ -99,5 +102,65 @@ impl NewmarkConstants {
             qd[i] += a[6] * qdd[i] + a[7] * acc;
             qdd[i] = acc;
         }
+    }
+}
+
+/// The acceleration form's predictors and correctors (Hughes, *The Finite Element Method*,
+/// §9.1), the one home of the fast paths' Newmark arithmetic: from q, q̇, q̈ at t_n,
+///   q̃ = q + Δt q̇ + Δt²(½ − β) q̈,  ṽ = q̇ + Δt(1 − γ) q̈;
+/// after the solve for q̈_{n+1}, q_{n+1} = q̃ + βΔt² q̈_{n+1} and q̇_{n+1} = ṽ + γΔt q̈_{n+1}.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Predictor {
+    /// Δt \[s\].
+    pub dt: f64,
+    /// Δt²(½ − β) \[s²\] and Δt(1 − γ) \[s\]: the weights of q̈_n in q̃ and ṽ.
+    pub c_q: f64,
+    pub c_v: f64,
+    /// βΔt² \[s²\] and γΔt \[s\]: the weights of q̈_{n+1} in q_{n+1} and q̇_{n+1}.
+    pub bdt2: f64,
+    pub gdt: f64,
+}
+
+impl Predictor {
+    pub fn new(dt: f64, p: NewmarkParams) -> Self {
+        let (gamma, beta) = (p.gamma, p.beta);
+        Predictor {
+            dt,
+            c_q: dt * dt * (0.5 - beta),
+            c_v: dt * (1.0 - gamma),
+            bdt2: beta * dt * dt,
+            gdt: gamma * dt,
+        }
+    }
+
+    /// (q̃, ṽ) of one coordinate with q, q̇, q̈ at t_n.
+    #[inline]
+    pub fn predict(&self, q: f64, qd: f64, qdd: f64) -> (f64, f64) {
+        (q + self.dt * qd + self.c_q * qdd, qd + self.c_v * qdd)
+    }
+
+    /// q̃ and ṽ of whole vectors into `qt` and `vt`.
+    pub fn predict_into(&self, q: &[f64], qd: &[f64], qdd: &[f64], qt: &mut [f64], vt: &mut [f64]) {
+        for ((((qt, vt), &q), &qd), &qdd) in
+            qt.iter_mut().zip(vt.iter_mut()).zip(q).zip(qd).zip(qdd)
+        {
+            (*qt, *vt) = self.predict(q, qd, qdd);
+        }
+    }
+
+    /// q_{n+1} = q̃ + βΔt² q̈_{n+1} and q̇_{n+1} = ṽ + γΔt q̈_{n+1}, in place of the
+    /// predictors.
+    pub fn correct(&self, qt: &mut [f64], vt: &mut [f64], acc: &[f64]) {
+        for ((q, v), &a) in qt.iter_mut().zip(vt.iter_mut()).zip(acc) {
+            *q += self.bdt2 * a;
+            *v += self.gdt * a;
+        }
+    }
+
+    /// The increment Δq = Δt q̇ + Δt²(½ − β) q̈ + βΔt² q̈_{n+1} of one coordinate (q_{n+1} − q_n
+    /// without forming q̃, whose q_n would cancel).
+    #[inline]
+    pub fn increment(&self, qd: f64, qdd: f64, acc: f64) -> f64 {
+        self.dt * qd + self.c_q * qdd + self.bdt2 * acc
     }
 }
