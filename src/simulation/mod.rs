@@ -14,6 +14,8 @@
 //!   difference iterated out);
 //! - `dense.rs`: the reference, re-forming and LU-factoring the whole system every step
 //!   (the paper's algorithm), sharing no solver code with the fast paths: their oracle;
+//! - `options.rs`: the options; `flank_crossings.rs`: a step split where the teeth change
+//!   flanks (backlash);
 //! - `setup.rs`: assembly, natural frequencies, Rayleigh band, automatic Δt, the start;
 //!   `step_size.rs`: the automatic step levels that follow the speed;
 //!   `validity.rs`: the start's checks against the model's assumptions;
@@ -26,12 +28,11 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::error::{AnalysisError, SpecError};
-use crate::gear::backlash::{Backlash, ContactState};
-use crate::gear::eccentric_mass::UnbalanceModel;
+use crate::gear::backlash::ContactState;
 use crate::gear::mesh::GearMesh;
 use crate::solver::banded::BlockLayout;
 use crate::solver::modal_reduction::ReductionBasis;
-use crate::solver::newmark::{NewmarkConstants, NewmarkParams, Predictor};
+use crate::solver::newmark::{NewmarkConstants, Predictor};
 use crate::spec::DriveMode;
 use crate::structure::RotorModel;
 use crate::structure::rayleigh::Rayleigh;
@@ -43,6 +44,8 @@ mod dense;
 mod drive;
 mod driver;
 mod fast;
+mod flank_crossings;
+mod options;
 mod outputs;
 mod reduced;
 mod setup;
@@ -53,74 +56,12 @@ mod varying;
 use constant::{Constant, permute};
 use drive::Drive;
 use fast::FullPath;
+use flank_crossings::ContactWork;
+pub use options::{InitialCondition, SimulationOptions, SolverKind};
 pub use outputs::Outputs;
 use reduced::ReducedPath;
 pub use validity::{SMALL_ANGLE, Validity};
 use varying::Unbalance;
-
-/// Which linear solver advances the state.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum SolverKind {
-    /// Banded LU of the constant part + Woodbury update of the time-varying part.
-    Fast,
-    /// Dense LU of the full effective matrix every step (reference, slow).
-    DenseReference,
-}
-
-/// Where the simulation starts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum InitialCondition {
-    /// q = q̇ = 0.
-    Rest,
-    /// Static equilibrium under the initial torque with the mean mesh stiffness, q̇ = 0.
-    Static,
-}
-
-/// Modelling and solver choices (the FMU's parameters besides the rotor specification).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SimulationOptions {
-    /// Largest internal step \[s\]; 0 = automatic: 1/20 of the mesh period at the start speed
-    /// (at least 1,000 rpm).
-    pub dt: f64,
-    pub newmark: NewmarkParams,
-    /// Rayleigh damping ratio λ [-].
-    pub damping_ratio: f64,
-    /// Rayleigh band f_i, f_j \[Hz\]; 0 = automatic (first natural frequency of the coupled
-    /// system; mesh frequency at the start speed, or 20 f_i at standstill).
-    pub damping_f_i: f64,
-    pub damping_f_j: f64,
-    pub unbalance_model: UnbalanceModel,
-    /// Keep the paper's spurious K_u(θx, θx) = m_u e² Θ̇² term.
-    pub paper_faithful: bool,
-    pub solver: SolverKind,
-    pub initial: InitialCondition,
-    /// A displacement or rotation beyond this [m or rad] counts as divergence.
-    pub divergence_limit: f64,
-    /// Modal reduction: 0 = the full finite-element model; m ≥ 1 = the lowest m modes of
-    /// the constant structure plus static attachment vectors at the gear, unbalance, drive
-    /// and load-coupling DOFs ([`crate::solver::modal_reduction`]), the time-varying mesh and
-    /// eccentric terms applied exactly in the reduced coordinates.
-    #[serde(default)]
-    pub reduction: usize,
-}
-
-impl Default for SimulationOptions {
-    fn default() -> Self {
-        SimulationOptions {
-            dt: 0.0,
-            newmark: NewmarkParams::default(),
-            damping_ratio: 0.02,
-            damping_f_i: 0.0,
-            damping_f_j: 0.0,
-            unbalance_model: UnbalanceModel::Dynamic,
-            paper_faithful: false,
-            solver: SolverKind::Fast,
-            initial: InitialCondition::Static,
-            divergence_limit: 1e3,
-            reduction: 0,
-        }
-    }
-}
 
 /// Inputs at the state's time, with their rates for ramping within a step
 /// (docs/model.md#drive-modes).
@@ -293,20 +234,6 @@ pub struct Simulation {
     /// The checkpoints of a step split at flank crossings (reused, not state).
     contact_work: ContactWork,
 }
-
-/// The checkpoints of a step with backlash: its start (restored when a later part fails)
-/// and the start of its current part.
-#[derive(Debug, Clone, Default)]
-struct ContactWork {
-    start: Checkpoint,
-    part: Checkpoint,
-}
-
-/// Flank crossings located within one internal step before the rest is taken whole.
-const MAX_CROSSINGS: usize = 8;
-
-/// A crossing within this fraction of a part's start or end is taken at that end.
-const MIN_PART: f64 = 1e-9;
 
 /// What stays fixed while the state advances.
 #[derive(Debug, Clone)]
@@ -611,85 +538,6 @@ impl Simulation {
     /// aliasing `solver.dt`), each once.
     pub fn take_warnings(&mut self) -> Vec<String> {
         std::mem::take(&mut self.warnings)
-    }
-
-    /// One internal step of size h \[s\]: inputs ramped by their rates, φ1 += Ωh + ½Ω̇h².
-    /// With backlash the step is split at each flank crossing, so that the contact state
-    /// is constant within each part (docs/model.md#backlash-and-contact-loss); on error the
-    /// state before the step is kept.
-    pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(StepError::InvalidStep(format!("step size {h}")));
-        }
-        let backlash = match &self.sys.model.mesh {
-            Some(m) if m.has_backlash() => m.backlash,
-            _ => return self.step_in_state(h),
-        };
-        let mut work = std::mem::take(&mut self.contact_work);
-        let result = self.split_at_crossings(h, &backlash, &mut work);
-        self.contact_work = work;
-        result
-    }
-
-    /// A step of size h in parts, each in one contact state: the step is taken in the
-    /// current state; if the Hermite interpolant of its δ_n leaves the state's band at
-    /// t < h, it is taken again to t, the state switches to the band entered, and the rest
-    /// follows the same way. After [`MAX_CROSSINGS`] crossings in one step the rest is taken
-    /// in one part, and the state follows where it ends.
-    fn split_at_crossings(
-        &mut self,
-        h: f64,
-        backlash: &Backlash,
-        work: &mut ContactWork,
-    ) -> Result<(), StepError> {
-        let ContactWork { start, part } = work;
-        // A failed first part leaves the state as it was; after a split the start, copied
-        // then from the first part's checkpoint, is restored.
-        let mut split = false;
-        let mut rest = h;
-        for _ in 0..MAX_CROSSINGS {
-            let before = self.mesh_deflection();
-            self.checkpoint(part);
-            self.step_in_state(rest)
-                .map_err(|e| self.restore_start(split, start, e))?;
-            let after = self.mesh_deflection();
-            let state = self.state.contact;
-            let Some((t, next)) = backlash.first_crossing(state, before, after, rest) else {
-                return Ok(());
-            };
-            if t >= rest * (1.0 - MIN_PART) {
-                // The crossing is the step's end: keep it, and go on in the band entered.
-                self.state_mut().contact = next;
-                return Ok(());
-            }
-            if !split {
-                start.state.copy_from(&part.state);
-                start.dof = part.dof;
-                split = true;
-            }
-            self.rollback(part)?;
-            if t > rest * MIN_PART {
-                self.step_in_state(t)
-                    .map_err(|e| self.restore_start(split, start, e))?;
-                rest -= t;
-            }
-            self.state_mut().contact = next;
-        }
-        self.step_in_state(rest)
-            .map_err(|e| self.restore_start(split, start, e))?;
-        let (d, _) = self.mesh_deflection();
-        self.state_mut().contact = backlash.state_of(d);
-        Ok(())
-    }
-
-    /// After a failed part: the state before the step again (`start`, once `split`), and
-    /// the error.
-    fn restore_start(&mut self, split: bool, start: &Checkpoint, e: StepError) -> StepError {
-        if split {
-            self.rollback(start)
-                .expect("a checkpoint of this simulation fits it");
-        }
-        e
     }
 
     /// One Newmark step of size h \[s\] in the current contact state.
