@@ -34,7 +34,7 @@ impl<F> FactorCache<F> {
     }
 
     /// Index of the entry for (dt, ω), if there is one (a use of it).
-    pub(super) fn find(&mut self, dt: f64, omega: f64) -> Option<usize> {
+    fn find(&mut self, dt: f64, omega: f64) -> Option<usize> {
         let i = self
             .entries
             .iter()
@@ -46,7 +46,7 @@ impl<F> FactorCache<F> {
 
     /// Adds the factors for (dt, ω) (the least recently used entry makes room); their
     /// index.
-    pub(super) fn insert(&mut self, dt: f64, omega: f64, factors: F) -> usize {
+    fn insert(&mut self, dt: f64, omega: f64, factors: F) -> usize {
         self.built += 1;
         self.clock += 1;
         let entry = Entry {
@@ -67,6 +67,21 @@ impl<F> FactorCache<F> {
             .expect("KEPT > 0");
         self.entries[i] = entry;
         i
+    }
+
+    /// Index of the entry for (dt, ω), built by `factorize` and added if there is none
+    /// (the fast paths' one way to their factorization).
+    pub(super) fn index<E>(
+        &mut self,
+        dt: f64,
+        omega: f64,
+        factorize: impl FnOnce() -> Result<F, E>,
+    ) -> Result<usize, E> {
+        if let Some(i) = self.find(dt, omega) {
+            return Ok(i);
+        }
+        let factors = factorize()?;
+        Ok(self.insert(dt, omega, factors))
     }
 
     /// The factors of entry `i`.

@@ -6,9 +6,9 @@
 
 use faer::{Mat, c64};
 
-use super::reduced::ReducedPath;
+use super::Simulation;
+use super::integrator::ReducedSystem;
 use super::setup::DENSE_MODAL_DOF;
-use super::{Path, Simulation};
 use crate::error::AnalysisError;
 use crate::gear::mesh::GearMesh;
 use crate::structure::modal::{SpeedMode, classify, complex_modes};
@@ -33,8 +33,12 @@ impl Simulation {
             if r < 0.0 { -1.0 } else { 1.0 }
         };
         let n = model.dof_count();
-        match &self.path {
-            Path::Full(_) if n <= DENSE_MODAL_DOF => {
+        match self.integrator.reduced() {
+            Some(red) => {
+                let mdiag: Vec<f64> = (0..n).map(|i| k.m0_dense[(i, i)]).collect();
+                reduced_modes(&red, model.mesh.as_ref(), speed, &k.perm, &mdiag, spin)
+            }
+            None if n <= DENSE_MODAL_DOF => {
                 let stiffness = &model.stiffness + model.mean_mesh_stiffness();
                 let mut d = &k.c0_dense + &model.gyroscopic * faer::Scale(speed);
                 if let Some(m) = &model.mesh {
@@ -42,15 +46,11 @@ impl Simulation {
                 }
                 complex_modes(k.m0_dense.as_ref(), stiffness.as_ref(), d.as_ref(), spin)
             }
-            Path::Full(_) => Err(AnalysisError::Invalid {
+            None => Err(AnalysisError::Invalid {
                 field: "damped modes: DOF",
                 value: n as f64,
                 reason: "a full model beyond 780 DOF needs solver.reduction",
             }),
-            Path::Reduced(red) => {
-                let mdiag: Vec<f64> = (0..n).map(|i| k.m0_dense[(i, i)]).collect();
-                reduced_modes(red, model.mesh.as_ref(), speed, &k.perm, &mdiag, spin)
-            }
         }
     }
 
@@ -68,16 +68,16 @@ impl Simulation {
 /// The damped modes of the reduced system, shapes expanded q = T η to model order
 /// (`perm[k]` the model DOF of solver index k) and classified on them.
 fn reduced_modes(
-    red: &ReducedPath,
+    red: &ReducedSystem<'_>,
     mesh: Option<&GearMesh>,
     speed: f64,
     perm: &[usize],
     mdiag: &[f64],
     spin: impl Fn(usize) -> f64,
 ) -> Result<Vec<SpeedMode>, AnalysisError> {
-    let basis = red.basis();
+    let basis = red.basis;
     let (n, r) = (basis.n, basis.r);
-    let (c0, g, mesh_b) = red.damping_terms();
+    let (c0, g, mesh_b) = (red.c0, red.g, red.mesh);
     let m = Mat::<f64>::identity(r, r);
     let k = Mat::from_fn(r, r, |i, j| if i == j { basis.omega2[i] } else { 0.0 });
     let mut d = Mat::from_fn(r, r, |i, j| c0[j * r + i] + speed * g[j * r + i]);

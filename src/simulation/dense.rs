@@ -1,12 +1,12 @@
-//! The dense reference: re-forms M, C, K and F of the whole system every step from the
-//! dense global matrices and the full eccentric terms, and LU-factors K̄ (faer; the paper's
-//! algorithm, Section 4). It shares no solver code with the fast paths and is their oracle
-//! (tests/simulation.rs, tests/modal_reduction.rs). The start's static solution and
-//! consistent acceleration are dense solves as well.
+//! The dense system: M, C, K and F of the whole system re-formed from the dense global
+//! matrices and the full eccentric terms, and its Newmark increment by LU (faer; the
+//! paper's algorithm, Section 4) — the dense reference's step (`reference.rs`). The start's
+//! static solution and consistent acceleration are dense solves as well.
 
 use faer::Mat;
 
-use super::{Inputs, System};
+use super::System;
+use super::state::{Inputs, Scalars};
 use crate::dof::global_dof;
 use crate::error::AnalysisError;
 use crate::gear::backlash::ContactState;
@@ -79,6 +79,19 @@ impl System {
             }
         }
         DenseSystem { m, c, k, f }
+    }
+
+    /// The consistent acceleration q̈ (model order) of the model-order q, q̇ at `scalars`:
+    /// M q̈ = F − C q̇ − K q with the system at their driver angle, inputs and contact state.
+    pub(super) fn consistent_acceleration(
+        &self,
+        scalars: &Scalars,
+        q: &[f64],
+        qd: &[f64],
+    ) -> Result<Vec<f64>, AnalysisError> {
+        let sc = scalars;
+        let sys = self.dense_system(sc.driver_angle, &sc.inputs, q, sc.contact);
+        acceleration(sys, q, qd)
     }
 
     /// Static displacement (model order) under a drive torque with the mean mesh

@@ -16,7 +16,7 @@
 
 use faer::Mat;
 
-use super::Inputs;
+use super::state::Inputs;
 use crate::dof::{self, global_dof};
 use crate::spec::{DriveMode, RotorSpec};
 
@@ -152,15 +152,15 @@ impl Drive {
         self.drive_ratio * self.drive_torque(inputs) + self.load_ratio * self.load_torque(inputs)
     }
 
-    /// The rigid part (δ, δ̇, δ̈) of a solver-order state [q, q̇, q̈]: uᵀM0 q / J0, …
-    pub fn rigid_part(&self, state: [&[f64]; 3]) -> [f64; 3] {
-        state.map(|v| self.solver.m0_u.iter().map(|&(i, w)| w * v[i]).sum::<f64>() / self.inertia)
+    /// The rigid part (δ, δ̇, δ̈) of a state [q, q̇, q̈] in the order of `at`: uᵀM0 q / J0, …
+    pub fn rigid_part(&self, at: &Loads, state: [&[f64]; 3]) -> [f64; 3] {
+        state.map(|v| at.m0_u.iter().map(|&(i, w)| w * v[i]).sum::<f64>() / self.inertia)
     }
 
-    /// Removes the rigid part (δ, δ̇, δ̈) from a solver-order [q, q̇, q̈].
-    pub fn remove_rigid(&self, rigid: [f64; 3], state: [&mut [f64]; 3]) {
+    /// Removes the rigid part (δ, δ̇, δ̈) from a state [q, q̇, q̈] in the order of `at`.
+    pub fn remove_rigid(&self, at: &Loads, rigid: [f64; 3], state: [&mut [f64]; 3]) {
         for (v, d) in state.into_iter().zip(rigid) {
-            for &(i, r) in &self.solver.rigid {
+            for &(i, r) in &at.rigid {
                 v[i] -= r * d;
             }
         }

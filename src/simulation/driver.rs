@@ -32,7 +32,7 @@ pub(super) fn fast_step(
     ctx: &StepContext<'_>,
 ) -> Result<f64, StepError> {
     let omega = ctx.step.next.speed;
-    let omega_c = gyro_reference(ctx.state.gyro_speed, omega);
+    let omega_c = gyro_reference(ctx.scalars.gyro_speed, omega);
     if solver.attempt(ctx, omega_c)? {
         return Ok(omega_c);
     }
@@ -40,7 +40,7 @@ pub(super) fn fast_step(
         return Ok(omega);
     }
     Err(StepError::Singular {
-        time: ctx.state.time,
+        time: ctx.scalars.time,
     })
 }
 

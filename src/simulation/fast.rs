@@ -9,21 +9,28 @@
 //! The state stays in solver order and the next one is written in place.
 
 use super::cache::FactorCache;
-use super::dense::newmark_dense;
+use super::constant::{Constant, permute};
+use super::divergence::check_divergence;
+use super::drive::Drive;
 use super::driver::{FastStep, fast_step, gyro_fixed_point};
+use super::integrator::Integrator;
+use super::state::{Inputs, Kinematics, Scalars, SimState};
 use super::varying::{Varying, VaryingContext};
-use super::{SimState, SolverKind, StepContext, StepError, System};
-use crate::dof;
+use super::{StepContext, StepError, System};
+use crate::error::AnalysisError;
 use crate::gear::eccentric_mass::UnbalanceModel;
+use crate::gear::mesh::GearMesh;
 use crate::solver::banded::{BlockBand, BlockBandLu};
 use crate::solver::newmark::Predictor;
 
-/// The full finite-element model's solver: its factorizations and work vectors.
+/// The full finite-element model's solver: its state, factorizations and work vectors.
 #[derive(Debug, Clone)]
 pub(super) struct FullPath {
     /// Basis size r of the Woodbury update.
     rank: usize,
     cache: FactorCache<Factorization>,
+    /// q, q̇, q̈ in solver order.
+    state: Kinematics,
     work: Work,
 }
 
@@ -65,6 +72,7 @@ impl FullPath {
         FullPath {
             rank,
             cache: FactorCache::new(),
+            state: Kinematics::zeros(n),
             work: Work {
                 qt: vec![0.0; n],
                 vt: vec![0.0; n],
@@ -74,60 +82,6 @@ impl FullPath {
                 next: vec![0.0; n],
             },
         }
-    }
-
-    /// Factorizations of M*0 so far.
-    pub(super) fn factorizations(&self) -> u64 {
-        self.cache.built()
-    }
-
-    /// One step into the work vectors (fast path or dense reference), checked for
-    /// divergence; the Ω_c the state keeps. On error nothing of the state changed.
-    pub(super) fn advance(&mut self, ctx: &StepContext<'_>) -> Result<f64, StepError> {
-        let (sys, st, step) = (ctx.sys, ctx.state, ctx.step);
-        let gyro_speed = match sys.options.solver {
-            // The new state lands in (work.qt, work.vt, work.rhs).
-            SolverKind::Fast => fast_step(self, ctx)?,
-            SolverKind::DenseReference => {
-                self.dense_step(sys, st, step)?;
-                st.gyro_speed
-            }
-        };
-        let w = &self.work;
-        let limit = sys.options.divergence_limit;
-        let perm = &sys.constant.perm;
-        check_divergence(&w.qt, &w.vt, &w.rhs, perm, limit, step.time, step.number)?;
-        Ok(gyro_speed)
-    }
-
-    /// Swap the accepted step's q, q̇, q̈ into `state` (solver order).
-    pub(super) fn commit(&mut self, state: &mut SimState) {
-        let w = &mut self.work;
-        std::mem::swap(&mut state.q, &mut w.qt);
-        std::mem::swap(&mut state.qd, &mut w.vt);
-        std::mem::swap(&mut state.qdd, &mut w.rhs);
-    }
-
-    /// The dense reference's step, in model order, into the work vectors (solver order).
-    fn dense_step(
-        &mut self,
-        sys: &System,
-        st: &SimState,
-        step: &super::Step,
-    ) -> Result<(), StepError> {
-        let k = &sys.constant;
-        let (mut q, mut qd, mut qdd) = (k.to_model(&st.q), k.to_model(&st.qd), k.to_model(&st.qdd));
-        let dense = sys.dense_system(step.angle, &step.next, &q, st.contact);
-        let dq = newmark_dense(&dense, &step.nc, &q, &qd, &qdd)
-            .map_err(|_| StepError::Singular { time: st.time })?;
-        step.nc.update(&mut q, &mut qd, &mut qdd, &dq);
-        let w = &mut self.work;
-        for (k, &m) in k.perm.iter().enumerate() {
-            w.qt[k] = q[m];
-            w.vt[k] = qd[m];
-            w.rhs[k] = qdd[m];
-        }
-        Ok(())
     }
 
     /// acc ← q̈_{n+1} from the load f in `acc` (and `work.f0` when ΔΩ ≠ 0): M*(t)⁻¹ f,
@@ -186,30 +140,120 @@ impl FullPath {
         }
         Ok(())
     }
+}
 
-    /// Index of the factorization for (Δt, Ω_c), computing it if needed.
-    fn cache_index(
+impl Integrator for FullPath {
+    fn name(&self) -> &'static str {
+        "full"
+    }
+
+    fn boxed_clone(&self) -> Box<dyn Integrator> {
+        Box::new(self.clone())
+    }
+
+    fn kinematics(&self) -> &Kinematics {
+        &self.state
+    }
+
+    fn kinematics_mut(&mut self) -> &mut Kinematics {
+        &mut self.state
+    }
+
+    /// The new state lands in (work.qt, work.vt, work.rhs).
+    fn advance(&mut self, ctx: &StepContext<'_>) -> Result<f64, StepError> {
+        let gyro_speed = fast_step(self, ctx)?;
+        let (sys, step, w) = (ctx.sys, ctx.step, &self.work);
+        let (perm, limit) = (&sys.constant.perm, sys.options.divergence_limit);
+        let next = [&w.qt[..], &w.vt, &w.rhs];
+        check_divergence(next, |k| k, perm, limit, step.time, step.number)?;
+        Ok(gyro_speed)
+    }
+
+    /// Swaps the accepted step's q, q̇, q̈ into the state.
+    fn commit(&mut self) {
+        let (st, w) = (&mut self.state, &mut self.work);
+        std::mem::swap(&mut st.q, &mut w.qt);
+        std::mem::swap(&mut st.qd, &mut w.vt);
+        std::mem::swap(&mut st.qdd, &mut w.rhs);
+    }
+
+    fn take_rigid(&mut self, drive: &Drive) -> [f64; 3] {
+        let rigid = drive.rigid_part(&drive.solver, self.state.parts());
+        drive.remove_rigid(&drive.solver, rigid, self.state.parts_mut());
+        rigid
+    }
+
+    fn physical(&self, k: &Constant) -> ([Vec<f64>; 3], Vec<f64>) {
+        (self.state.parts().map(|v| k.to_model(v)), vec![])
+    }
+
+    fn displacements(&self, k: &Constant) -> Vec<f64> {
+        k.to_model(&self.state.q)
+    }
+
+    fn mesh_deflection(&self, mesh: &GearMesh, k: &Constant) -> (f64, f64) {
+        let at = |v: &[f64]| -> f64 {
+            mesh.dofs
+                .iter()
+                .zip(mesh.v.iter())
+                .map(|(&d, &c)| c * v[k.iperm[d]])
+                .sum()
+        };
+        (at(&self.state.q), at(&self.state.qd))
+    }
+
+    fn restore(&mut self, k: &Constant, state: &SimState) -> bool {
+        let n = k.perm.len();
+        let fits = [&state.q, &state.qd, &state.qdd]
+            .iter()
+            .all(|v| v.len() == n)
+            && state.modal.is_empty();
+        if fits {
+            self.state = Kinematics {
+                q: permute(&state.q, &k.perm),
+                qd: permute(&state.qd, &k.perm),
+                qdd: permute(&state.qdd, &k.perm),
+            };
+        }
+        fits
+    }
+
+    fn start(
         &mut self,
         sys: &System,
-        p: &Predictor,
-        omega: f64,
-        time: f64,
-    ) -> Result<usize, StepError> {
-        if let Some(i) = self.cache.find(p.dt, omega) {
-            return Ok(i);
+        inputs: &Inputs,
+        place: bool,
+    ) -> Result<Vec<f64>, AnalysisError> {
+        let q = sys.start_solution(inputs)?;
+        if place {
+            self.state.q = permute(&q, &sys.constant.perm);
         }
-        let factors = factorize(sys, p, omega, self.rank, time)?;
-        Ok(self.cache.insert(p.dt, omega, factors))
+        Ok(q)
+    }
+
+    fn start_acceleration(&mut self, sys: &System, scalars: &Scalars) -> Result<(), AnalysisError> {
+        let k = &sys.constant;
+        let (q, qd) = (k.to_model(&self.state.q), k.to_model(&self.state.qd));
+        let acc = sys.consistent_acceleration(scalars, &q, &qd)?;
+        self.state.qdd = permute(&acc, &k.perm);
+        Ok(())
+    }
+
+    fn factorizations(&self) -> u64 {
+        self.cache.built()
     }
 }
 
 impl FastStep for FullPath {
     fn attempt(&mut self, ctx: &StepContext<'_>, omega_c: f64) -> Result<bool, StepError> {
-        let (sys, st, step) = (ctx.sys, ctx.state, ctx.step);
+        let (sys, sc, step) = (ctx.sys, ctx.scalars, ctx.step);
         let (p, next) = (&step.predictor, &step.next);
-        let ci = self.cache_index(sys, p, omega_c, st.time)?;
+        let rank = self.rank;
+        let ci = self
+            .cache
+            .index(p.dt, omega_c, || factorize(sys, p, omega_c, rank, sc.time))?;
         let k = &sys.constant;
-        let w = &mut self.work;
+        let (st, w) = (&self.state, &mut self.work);
         let rhs = &mut w.rhs;
         for ((((qt, vt), f), (&q, &qd)), &qdd) in
             w.qt.iter_mut()
@@ -256,7 +300,7 @@ impl FastStep for FullPath {
         }
         // The work vectors are taken out for the solve and always put back.
         let mut acc = std::mem::take(&mut self.work.rhs);
-        let settled = self.accelerations(sys, ci, &mut acc, p.gdt * d_omega, st.time);
+        let settled = self.accelerations(sys, ci, &mut acc, p.gdt * d_omega, sc.time);
         self.work.rhs = acc;
         if !settled? {
             return Ok(false);
@@ -353,54 +397,4 @@ fn basis(sys: &System, r: usize) -> Vec<f64> {
         }
     }
     b
-}
-
-/// A displacement beyond `limit` or a non-finite value is divergence (vectors in solver
-/// order, `perm` names the model DOF).
-fn check_divergence(
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-    perm: &[usize],
-    limit: f64,
-    time: f64,
-    step: u64,
-) -> Result<(), StepError> {
-    // One branch-free pass on the common path: v·0 is NaN exactly for a non-finite v, so
-    // `nan` stays 0 iff every value is finite; `over` counts |q| > limit.
-    let (mut nan, mut over) = (0.0f64, 0usize);
-    for &v in q {
-        nan += v * 0.0;
-        over += usize::from(v.abs() > limit);
-    }
-    for &v in qd.iter().chain(qdd) {
-        nan += v * 0.0;
-    }
-    let ok = nan == 0.0 && over == 0;
-    if ok {
-        return Ok(());
-    }
-    if let Some((i, v)) = q
-        .iter()
-        .enumerate()
-        .map(|(k, &v)| (perm[k], v))
-        .find(|(_, v)| !v.is_finite() || v.abs() > limit)
-    {
-        return Err(StepError::Diverged {
-            time,
-            step,
-            reason: format!(
-                "{} = {v:e} beyond the limit {limit} or not finite",
-                dof::describe(i)
-            ),
-        });
-    }
-    if qd.iter().chain(qdd).any(|v| !v.is_finite()) {
-        return Err(StepError::Diverged {
-            time,
-            step,
-            reason: "non-finite velocity or acceleration".into(),
-        });
-    }
-    Ok(())
 }

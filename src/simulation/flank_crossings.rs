@@ -3,7 +3,8 @@
 //! whose mesh deflection δ_n leaves the state's band is taken again to the crossing, the
 //! state switches to the band entered, and the rest follows the same way.
 
-use super::{Checkpoint, Simulation, StepError};
+use super::restore::Checkpoint;
+use super::{Simulation, StepError};
 use crate::gear::backlash::Backlash;
 
 /// The checkpoints of a step with backlash: its start (restored when a later part fails)
@@ -61,18 +62,17 @@ impl Simulation {
             self.step_in_state(rest)
                 .map_err(|e| self.restore_start(split, start, e))?;
             let after = self.mesh_deflection();
-            let state = self.state.contact;
+            let state = self.scalars.contact;
             let Some((t, next)) = backlash.first_crossing(state, before, after, rest) else {
                 return Ok(());
             };
             if t >= rest * (1.0 - MIN_PART) {
                 // The crossing is the step's end: keep it, and go on in the band entered.
-                self.state_mut().contact = next;
+                self.scalars_mut().contact = next;
                 return Ok(());
             }
             if !split {
-                start.state.copy_from(&part.state);
-                start.dof = part.dof;
+                start.copy_from(part);
                 split = true;
             }
             self.rollback(part)?;
@@ -81,12 +81,12 @@ impl Simulation {
                     .map_err(|e| self.restore_start(split, start, e))?;
                 rest -= t;
             }
-            self.state_mut().contact = next;
+            self.scalars_mut().contact = next;
         }
         self.step_in_state(rest)
             .map_err(|e| self.restore_start(split, start, e))?;
         let (d, _) = self.mesh_deflection();
-        self.state_mut().contact = backlash.state_of(d);
+        self.scalars_mut().contact = backlash.state_of(d);
         Ok(())
     }
 

@@ -5,8 +5,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::Simulation;
 use super::dense::col;
-use super::{Path, Simulation};
 use crate::dof::{self, global_dof};
 use crate::spec::DriveMode;
 use crate::structure::bearing::bearing_force;
@@ -50,15 +50,12 @@ pub struct Outputs {
 impl Simulation {
     /// Outputs at the current state.
     pub fn outputs(&self) -> Outputs {
-        match &self.path {
-            Path::Full(_) => {
+        let k = &self.sys.constant;
+        match self.integrator.physical_at(k, &self.output_dofs()) {
+            Some([q, qd, qdd]) => self.outputs_of(&q, &qd, &qdd),
+            None => {
                 let st = self.state();
                 self.outputs_of(&st.q, &st.qd, &st.qdd)
-            }
-            Path::Reduced(red) => {
-                let iperm = &self.sys.constant.iperm;
-                let [q, qd, qdd] = red.physical_at(&self.state, iperm, &self.output_dofs());
-                self.outputs_of(&q, &qd, &qdd)
             }
         }
     }
@@ -102,7 +99,7 @@ impl Simulation {
 
     /// Outputs from model-order q, q̇ and q̈ (only the output DOFs are read).
     fn outputs_of(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> Outputs {
-        let st = &self.state;
+        let st = &self.scalars;
         let node6 = |v: &[f64], node: usize| -> [f64; 6] {
             std::array::from_fn(|a| v[global_dof(node, a)])
         };

@@ -1,20 +1,21 @@
 //! Setting the simulation up: the assembled model in the solver's DOF order, the natural
 //! frequencies of the coupled system, the Rayleigh band (paper eq. 33–34), the automatic
-//! internal step, the solver (full or reduced) and the start: static equilibrium under the
+//! internal step, the path (full, reduced or dense reference) and the start: static equilibrium under the
 //! initial torque and the consistent initial acceleration (docs/model.md#time-integration).
 
 use std::cell::OnceCell;
 
-use super::constant::{Constant, permute, solver_order};
-use super::dense::acceleration;
+use super::constant::{Constant, solver_order};
 use super::drive::Drive;
 use super::fast::FullPath;
-use super::reduced::{self, ReducedPath, attachment_dofs};
+use super::integrator::Integrator;
+use super::reduced::ReducedPath;
+use super::reduced_model::{self, ReducedModel, attachment_dofs};
+use super::reference::DensePath;
+use super::state::{Inputs, Scalars};
 use super::validity::Validity;
 use super::varying::Unbalance;
-use super::{
-    InitialCondition, Inputs, Path, SetupError, SimState, Simulation, SimulationOptions, System,
-};
+use super::{InitialCondition, SetupError, Simulation, SimulationOptions, SolverKind, System};
 use crate::checks::Rule;
 use crate::dof::{self, global_dof};
 use crate::error::AnalysisError;
@@ -144,13 +145,14 @@ impl Simulation {
         let c0 = band(&c0_dense);
         let rank =
             usize::from(model.mesh.is_some()) + if dynamic { 3 * unbalances.len() } else { 0 };
-        let path = match frequencies.basis {
+        // The one choice of the path (`integrator.rs`).
+        let integrator: Box<dyn Integrator> = match frequencies.basis {
             Some((basis, g_r)) => {
                 let v: Vec<f64> = model
                     .mesh
                     .as_ref()
                     .map_or(vec![], |m| m.v.iter().copied().collect());
-                Path::Reduced(Box::new(ReducedPath::new(
+                let reduced = ReducedModel::new(
                     basis,
                     g_r,
                     &k0,
@@ -159,16 +161,14 @@ impl Simulation {
                     model.mesh.as_ref().map(|_| (&mesh_idx[..], &v[..])),
                     &ecc_idx,
                     dynamic,
-                )))
+                );
+                Box::new(ReducedPath::new(reduced, ecc_idx.len()))
             }
+            None if options.solver == SolverKind::DenseReference => Box::new(DensePath::new(n)),
             None => {
                 let col0 = usize::from(model.mesh.is_some());
-                Path::Full(Box::new(FullPath::new(n, rank, col0, unbalances.len())))
+                Box::new(FullPath::new(n, rank, col0, unbalances.len()))
             }
-        };
-        let (full_n, modal_n) = match &path {
-            Path::Reduced(red) => (0, 3 * red.size()),
-            Path::Full(_) => (n, 0),
         };
         let mut sim = Simulation {
             sys: System {
@@ -194,22 +194,11 @@ impl Simulation {
             dt,
             rayleigh,
             natural_frequencies: frequencies.at_speed,
-            path,
-            state: SimState {
-                time: 0.0,
-                q: vec![0.0; full_n],
-                qd: vec![0.0; full_n],
-                qdd: vec![0.0; full_n],
-                driver_angle: 0.0,
+            integrator,
+            scalars: Scalars {
                 inputs,
-                steps: 0,
-                last_step: 0.0,
-                modal: vec![0.0; modal_n],
                 gyro_speed: speed,
-                mesh_force_peak: 0.0,
-                contact: Default::default(),
-                flank_time: 0.0,
-                flank_span: 0.0,
+                ..Scalars::default()
             },
             physical: OnceCell::new(),
             validity: Validity {
@@ -222,7 +211,7 @@ impl Simulation {
         };
         sim.start()?;
         // Before any step the peak is the initial force.
-        sim.state.mesh_force_peak = sim.mesh_force().abs();
+        sim.scalars.mesh_force_peak = sim.mesh_force().abs();
         Ok(sim)
     }
 
@@ -238,68 +227,27 @@ impl Simulation {
     fn start(&mut self) -> Result<(), SetupError> {
         // The static (or quasi-static) state under the initial inputs: the start, and what
         // the validity of the configuration is judged on.
-        let inputs = self.state.inputs;
-        let statics = match &self.path {
-            Path::Full(_) => {
-                let q = self.sys.start_solution(&inputs)?;
-                if self.sys.options.initial == InitialCondition::Static {
-                    self.state.q = permute(&q, &self.sys.constant.perm);
-                }
-                q
-            }
-            Path::Reduced(red) => {
-                let eta = red.static_coordinates(&self.sys, &inputs)?;
-                let mut st = self.state.clone();
-                st.modal[..eta.len()].copy_from_slice(&eta);
-                if self.sys.options.initial == InitialCondition::Static {
-                    self.state.modal[..eta.len()].copy_from_slice(&eta);
-                }
-                red.physical(&st, &self.sys.constant.perm).q
-            }
-        };
+        let inputs = self.scalars.inputs;
+        let place = self.sys.options.initial == InitialCondition::Static;
+        let statics = self.integrator.start(&self.sys, &inputs, place)?;
         self.validity = Validity::of(&self.sys.model, &statics);
         self.warnings = self.validity.warnings(&self.sys.model);
         // The torque-driven frame starts with the train's acceleration uᵀF / J0.
         let drive = &self.sys.drive;
         if drive.mode == DriveMode::Torque {
-            self.state.inputs.speed_rate = drive.rigid_load(&self.state.inputs) / drive.inertia;
+            self.scalars.inputs.speed_rate = drive.rigid_load(&self.scalars.inputs) / drive.inertia;
         }
         self.physical.take();
         // With backlash the contact state is the one the start's deflection lies in.
         if let Some(m) = self.sys.model.mesh.as_ref().filter(|m| m.has_backlash()) {
             let (d, _) = self.mesh_deflection();
-            self.state.contact = m.backlash.state_of(d);
+            self.scalars.contact = m.backlash.state_of(d);
         }
-        let acc = self.consistent_acceleration()?;
-        match &self.path {
-            Path::Full(_) => self.state.qdd = permute(&acc, &self.sys.constant.perm),
-            Path::Reduced(red) => {
-                let r = red.size();
-                self.state.modal[2 * r..].copy_from_slice(&acc);
-            }
-        }
+        // q̈(0) (η̈(0) with a reduction) from M q̈ = F − C q̇ − K q at the current state.
+        self.integrator
+            .start_acceleration(&self.sys, &self.scalars)?;
         self.physical.take();
         Ok(())
-    }
-
-    /// q̈(0) (η̈(0) with a reduction) from M q̈ = F − C q̇ − K q at the current state.
-    fn consistent_acceleration(&self) -> Result<Vec<f64>, AnalysisError> {
-        let st = &self.state;
-        match &self.path {
-            Path::Full(_) => {
-                let physical = self.state();
-                let sys =
-                    self.sys
-                        .dense_system(st.driver_angle, &st.inputs, &physical.q, st.contact);
-                acceleration(sys, &physical.q, &physical.qd)
-            }
-            Path::Reduced(red) => {
-                let r = red.size();
-                let (eta, etad) = (&st.modal[..r], &st.modal[r..2 * r]);
-                let sys = red.system(&self.sys, st.driver_angle, &st.inputs, eta, st.contact);
-                acceleration(sys, eta, etad)
-            }
-        }
     }
 }
 
@@ -393,8 +341,8 @@ impl Frequencies {
             };
             let attach = attachment_dofs(spec, iperm);
             let basis = reduction_basis(&structure, ritz_modes, &attach)?;
-            let g_r = reduced::project(g, &basis);
-            let (rest, at_speed) = reduced::frequencies(&basis, &g_r, speed)?;
+            let g_r = reduced_model::project(g, &basis);
+            let (rest, at_speed) = reduced_model::frequencies(&basis, &g_r, speed)?;
             let basis = (options.reduction > 0).then_some((basis, g_r));
             Ok(Frequencies {
                 basis,

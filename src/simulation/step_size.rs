@@ -20,7 +20,7 @@ impl Simulation {
         if self.sys.options.dt > 0.0 {
             return self.dt;
         }
-        let inputs = &self.state.inputs;
+        let inputs = &self.scalars.inputs;
         let speed = inputs
             .speed
             .abs()
@@ -48,7 +48,7 @@ impl Simulation {
         if self.sys.options.dt == 0.0 || self.dt_warned {
             return;
         }
-        let f = self.mesh_frequency(self.state.inputs.speed);
+        let f = self.mesh_frequency(self.scalars.inputs.speed);
         let per_period = 1.0 / (f * self.dt);
         if f > 0.0 && per_period < MIN_STEPS_PER_MESH_PERIOD {
             self.dt_warned = true;
@@ -58,7 +58,7 @@ impl Simulation {
                  the time-varying mesh stiffness is aliased; use solver.dt = 0 (automatic) or \
                  at most {:e} s",
                 self.dt,
-                self.state.inputs.speed.abs() * 30.0 / std::f64::consts::PI,
+                self.scalars.inputs.speed.abs() * 30.0 / std::f64::consts::PI,
                 1.0 / (MIN_STEPS_PER_MESH_PERIOD * f)
             ));
         }

@@ -5,7 +5,8 @@
 //! 3 × 3 eccentric blocks): a rank ≤ 7 update of the constant factorization, the same for
 //! the full and the reduced paths (docs/model.md#fast-solver).
 
-use super::{Inputs, StepContext};
+use super::StepContext;
+use super::state::Inputs;
 use crate::dof::{self, global_dof};
 use crate::gear::backlash::ContactState;
 use crate::gear::eccentric_mass::{EccentricMass, UnbalanceModel};
@@ -85,7 +86,7 @@ impl<'a> VaryingContext<'a> {
             next: &step.next,
             bdt2,
             gdt,
-            contact: ctx.state.contact,
+            contact: ctx.scalars.contact,
         }
     }
 }
