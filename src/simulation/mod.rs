@@ -203,9 +203,10 @@ impl Simulation {
         self.integrator.factorizations()
     }
 
-    /// The state in model order. The solver keeps it in its own order (full model) or in
-    /// reduced coordinates, q = T η (with a reduction): the model-order q, q̇, q̈ are formed
-    /// on the first call after a change (O(n), O(n r)); the steps never permute.
+    /// The state in model order. Each path keeps it in its own coordinates — the solver's
+    /// order (full model), the model's (dense reference) or reduced coordinates, q = T η
+    /// (with a reduction): the model-order q, q̇, q̈ are formed on the first call after a
+    /// change (O(n), O(n r)); the steps never permute.
     pub fn state(&self) -> &SimState {
         self.physical.get_or_init(|| {
             let (vectors, modal) = self.integrator.physical(&self.sys.constant);
