@@ -16,6 +16,10 @@ use crate::dof::{self, NODE_DOF};
 use crate::error::AnalysisError;
 use crate::structure::RotorModel;
 
+/// The largest full model the dense modal analyses take (they are O(n³)): 780 DOF, 64
+/// elements per shaft. Larger models are analysed in a reduced basis.
+pub const DENSE_MODAL_DOF: usize = 780;
+
 /// Relative threshold on ω² below which a mode counts as a rigid-body mode.
 pub const RIGID_REL: f64 = 1e-12;
 

@@ -8,14 +8,15 @@
 //!   `model.config`) and the [`Simulation`] at the inputs' current values.
 //! * [`RotorFmu::do_step`] passes the inputs (value at the step start and slope, in SI) to
 //!   [`Simulation::set_inputs`] and advances with [`Simulation::advance_to`].
-//! * [`RotorFmu::real`] answers the outputs from [`Simulation::outputs`] (cached until the
-//!   state changes) and the stress outputs lazily from [`ShaftStress::maxima`] (computed on the
-//!   first read of a `stress.*` output after the state changed, then cached).
+//! * [`RotorFmu::real`] maps each computed variable to its quantity (`outputs.rs`) and
+//!   answers it from the library's [`Monitor`] (the outputs, the shaft stress, the tooth
+//!   stresses, each formed once per state on the first read), calculated parameters from
+//!   the start; a safety factor of +∞ becomes [`SAFETY_FACTOR_CAP`].
 //! * The dynamic state is [`SimState`](crate::simulation::SimState) in a compact little-endian binary form
 //!   ([`encode_state`], [`decode_state`], `state.rs`): bit-identical round trip. The
 //!   rollback of a failed step does without the bytes: `checkpoint` copies the solver's own
-//!   state into vectors kept from step to step ([`Simulation::checkpoint`]: solver order
-//!   or reduced coordinates, nothing formed), `rollback` puts it back.
+//!   state into vectors kept from step to step ([`Simulation::checkpoint`]: the path's own
+//!   coordinates, nothing formed), `rollback` puts it back.
 //!
 //! The parameter checks are `params.rs`, `model.config` is `config.rs`, the map from
 //! value references to quantities `outputs.rs`, the variable table `variables.rs`.

@@ -182,7 +182,7 @@ impl RotorModel {
     /// Static displacement (model order) \[m, rad\] under the load `f` \[N, N·m\]:
     /// (K + k̄_n v vᵀ) q = f, the mean mesh, dense LU with partial pivoting (faer). The one
     /// static solve of the library: the simulation's start (`simulation/dense.rs`) and
-    /// [`statics`] both call it. A singular system (a free rigid-body motion) is an error.
+    /// [`crate::analysis::statics`] both call it. A singular system (a free rigid-body motion) is an error.
     pub fn static_displacement(&self, f: &[f64]) -> Result<Vec<f64>, AnalysisError> {
         let k = &self.stiffness + self.mean_mesh_stiffness();
         dense_lu::solve(k, Mat::from_fn(f.len(), 1, |i, _| f[i]))
