@@ -18,6 +18,11 @@ pub struct DcMotorFmu {
     speed_input: bool,
 }
 
+/// The most RK4 substeps one fmi2DoStep/fmi3DoStep takes: a longer step (a huge
+/// communication step, or a tiny `solver.dt`) is refused before anything changes instead
+/// of running for hours (1e7 substeps of the default 1e-5 s are 100 s).
+pub const MAX_SUBSTEPS_PER_DOSTEP: f64 = 1e7;
+
 // The motor's 34 `fmi2*` and 75 `fmi3*` C symbols (DcMotorPI.fmu and DcMotorPI-fmi3.fmu).
 fmi_export::export_fmi2!(DcMotorFmu);
 fmi_export::export_fmi3!(DcMotorFmu);
@@ -74,6 +79,18 @@ impl FmuModel for DcMotorFmu {
             setpoint,
             speed_input,
         })
+    }
+
+    fn check_step(&self, _t: f64, h: f64) -> Result<(), String> {
+        let dt = self.motor.params.dt_max;
+        let substeps = (h / dt).ceil();
+        if substeps > MAX_SUBSTEPS_PER_DOSTEP {
+            return Err(format!(
+                "it needs {substeps:e} RK4 substeps of at most solver.dt = {dt:e} s, more than \
+                 the limit {MAX_SUBSTEPS_PER_DOSTEP:e} per DoStep; use shorter communication steps"
+            ));
+        }
+        Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64, inputs: &Inputs<'_>) -> Result<(), StepFailure> {

@@ -166,6 +166,31 @@ fn the_rotor_guid_is_refused() {
 }
 
 #[test]
+fn huge_steps_and_tiny_solver_steps_are_refused_not_hung() {
+    // 1e300 s, or 1 ms with solver.dt = 5e-324 s, would need more RK4 substeps than there
+    // are: refused before anything changes (fmi2Error), naming the limit.
+    let a = api();
+    let c = initialized(3000.0, 0.0);
+    let before = outputs(c);
+    assert_eq!(
+        unsafe { (a.fmi2DoStep)(c, 0.0, 1e300, fmi2True) },
+        fmi2Error
+    );
+    assert_eq!(outputs(c), before);
+    assert_eq!(unsafe { (a.fmi2DoStep)(c, 0.0, H, fmi2True) }, fmi2OK);
+    let (d, sink) = instantiate_logged(GUID);
+    unsafe {
+        assert_eq!((a.fmi2EnterInitializationMode)(d), fmi2OK);
+        assert_eq!((a.fmi2SetReal)(d, &VR_SOLVER_DT, 1, &5e-324), fmi2OK);
+        assert_eq!((a.fmi2ExitInitializationMode)(d), fmi2OK);
+        assert_eq!((a.fmi2DoStep)(d, 0.0, 1e-3, fmi2True), fmi2Error);
+        assert!(sink.contains("RK4 substeps"), "{}", sink.dump());
+        (a.fmi2FreeInstance)(c);
+        (a.fmi2FreeInstance)(d);
+    }
+}
+
+#[test]
 fn speed_input_follows_the_shaft_and_delivers_the_shaft_torque() {
     // motor.speed_input = 1: the speed is the input (a ramp, through its derivative), the
     // torque output is k_t i − b ω, equal to the physics module driven the same way.
