@@ -1,7 +1,8 @@
 //! Loading an FMU's shared library as an importer does, on every platform the FMUs are
 //! built for: `dlopen`/`dlsym` on Linux and macOS, `LoadLibraryW`/`GetProcAddress` on
-//! Windows. The library stays loaded for the life of the test process (an importer may
-//! unload it; the tests never need to).
+//! Windows. The tables of [`load_once`] stay loaded for the life of the test process;
+//! [`Library::close`] unloads a library opened with [`Library::open`] (`dlclose`,
+//! `FreeLibrary`), as an importer does when it is done with an FMU.
 
 use std::ffi::{CString, c_void};
 use std::path::{Path, PathBuf};
@@ -53,6 +54,19 @@ impl Library {
         }
     }
 
+    /// Unloads the library (`dlclose`, `FreeLibrary`); panics with the loader's reason if
+    /// it cannot.
+    ///
+    /// # Safety
+    /// No instance of the library is alive, and no function or table resolved from it is
+    /// called afterwards.
+    pub unsafe fn close(self) {
+        // SAFETY: the caller's contract; a live handle from `open`.
+        if let Err(e) = unsafe { close(self.0) } {
+            panic!("cannot unload the library: {e}");
+        }
+    }
+
     /// The address of `symbol`, or NULL when the library does not export it.
     pub fn symbol(&self, symbol: &str) -> *mut c_void {
         let name = CString::new(symbol).expect("a symbol name has no NUL");
@@ -68,15 +82,7 @@ fn open(path: &Path) -> Result<*mut c_void, String> {
     // SAFETY: a NUL-terminated path; the flags are the importer's usual ones.
     let lib = unsafe { libc::dlopen(c.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
     if lib.is_null() {
-        // SAFETY: dlerror returns NULL or a NUL-terminated message.
-        let e = unsafe { libc::dlerror() };
-        return Err(if e.is_null() {
-            "dlopen failed".into()
-        } else {
-            unsafe { std::ffi::CStr::from_ptr(e) }
-                .to_string_lossy()
-                .into_owned()
-        });
+        return Err(dlerror_text());
     }
     Ok(lib)
 }
@@ -87,10 +93,34 @@ unsafe fn lookup(lib: *mut c_void, name: &CString) -> *mut c_void {
     unsafe { libc::dlsym(lib, name.as_ptr()) }
 }
 
+#[cfg(unix)]
+unsafe fn close(lib: *mut c_void) -> Result<(), String> {
+    // SAFETY: forwarded.
+    match unsafe { libc::dlclose(lib) } {
+        0 => Ok(()),
+        _ => Err(dlerror_text()),
+    }
+}
+
+#[cfg(unix)]
+fn dlerror_text() -> String {
+    // SAFETY: dlerror returns NULL or a NUL-terminated message.
+    let e = unsafe { libc::dlerror() };
+    if e.is_null() {
+        "no reason given".into()
+    } else {
+        // SAFETY: non-null, NUL-terminated.
+        unsafe { std::ffi::CStr::from_ptr(e) }
+            .to_string_lossy()
+            .into_owned()
+    }
+}
+
 #[cfg(windows)]
 #[link(name = "kernel32")]
 unsafe extern "system" {
     fn LoadLibraryW(name: *const u16) -> *mut c_void;
+    fn FreeLibrary(module: *mut c_void) -> i32;
     fn GetProcAddress(module: *mut c_void, name: *const std::ffi::c_char) -> *mut c_void;
     fn GetLastError() -> u32;
 }
@@ -108,6 +138,18 @@ fn open(path: &Path) -> Result<*mut c_void, String> {
         }));
     }
     Ok(lib)
+}
+
+#[cfg(windows)]
+unsafe fn close(lib: *mut c_void) -> Result<(), String> {
+    // SAFETY: forwarded.
+    if unsafe { FreeLibrary(lib) } == 0 {
+        // SAFETY: no arguments.
+        return Err(format!("FreeLibrary failed (error {})", unsafe {
+            GetLastError()
+        }));
+    }
+    Ok(())
 }
 
 #[cfg(windows)]
