@@ -2,9 +2,11 @@
 //! `cargo test` builds the cdylib next to the rlib (crate-type = ["cdylib", "rlib"]) in
 //! target/<profile>/deps/, the directory of this test binary, where it is loaded from.
 //!
-//! The first part checks the FMI layer (lifecycle, every function, illegal sequences,
-//! NULLs, state round trips, instances, threads, refusals, URIs); the second part, from
-//! "Physics through the ABI", checks the rotor model behind it: calculated parameters and
+//! The layer's generic checks (lifecycle, every function, illegal sequences, NULLs, state
+//! round trips, instances, threads, refusals, URIs) are the test kit's, run against the
+//! rotor in `tests/fmu/conformance.rs`; here the rotor's own: calculated parameters and
+//! codes through the layer, the validity warnings of a restored state, and, from "Physics
+//! through the ABI", the rotor model behind it: calculated parameters and
 //! outputs equal the library's own values (driving `Simulation` directly), parameter errors
 //! name the parameter, `model.config` files, failed steps.
 
@@ -14,33 +16,20 @@ use crate::support::*;
 
 const H: f64 = 1e-4;
 
+/// The rotor's calculated parameters in Initialization Mode follow the parameters set
+/// (17 teeth at 6,000 rpm, then 10,000 rpm: the mesh frequency rebuilt), and the paper
+/// case initializes with its validity warnings (the generic lifecycle is the test kit's
+/// `conformance_fmi2::lifecycle`).
 #[test]
-fn version_and_platform() {
-    let a = api();
-    unsafe {
-        assert_eq!(
-            CStr::from_ptr((a.fmi2GetVersion)()).to_str().unwrap(),
-            "2.0"
-        );
-        assert_eq!(
-            CStr::from_ptr((a.fmi2GetTypesPlatform)()).to_str().unwrap(),
-            "default"
-        );
-    }
-}
-
-#[test]
-fn full_lifecycle() {
+fn calculated_parameters_follow_the_parameters_during_initialization() {
     let a = api();
     let f = new_fmu();
     unsafe {
-        // parameters and inputs in Instantiated
         assert_eq!(f.set(VR_INPUT_SPEED, 6000.0), fmi2OK);
         let teeth = 17;
         assert_eq!((a.fmi2SetInteger)(f.c, &VR_GEAR1_TEETH, 1, &teeth), fmi2OK);
         assert_eq!((a.fmi2SetupExperiment)(f.c, 1, 1e-6, 0.0, 1, 1.0), fmi2OK);
         assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK);
-        // calculated parameters are available during initialization
         let fm = f.get(&[VR_MESH_FREQUENCY]).unwrap()[0];
         assert!(
             (fm - 17.0 * 6000.0 / 60.0).abs() < 1e-9 * fm,
@@ -53,89 +42,22 @@ fn full_lifecycle() {
             "rebuilt after a change: {fm}"
         );
         assert_eq!((a.fmi2ExitInitializationMode)(f.c), PAPER_INIT);
-        let all: Vec<u32> = VARIABLES
-            .iter()
-            .filter(|v| v.ty == VarType::Real)
-            .map(|v| v.vr)
-            .collect();
-        let vals = f.get(&all).unwrap();
-        assert!(vals.iter().all(|x| x.is_finite()), "{vals:?}");
-        run(&f, 0.0, H, 10);
-        let mut t = 0.0;
-        assert_eq!(
-            (a.fmi2GetRealStatus)(f.c, fmi2LastSuccessfulTime, &mut t),
-            fmi2OK
-        );
-        assert!((t - 10.0 * H).abs() < 1e-15);
-        assert_eq!((a.fmi2Terminate)(f.c), fmi2OK);
-        assert!(
-            f.get(&outputs()).is_ok(),
-            "outputs readable after terminate"
-        );
-        assert_eq!(f.step(t, H), fmi2Error);
-        assert_eq!((a.fmi2Reset)(f.c), fmi2OK);
-        assert_eq!(
-            f.get(&[VR_INPUT_SPEED]),
-            Err(fmi2Error),
-            "GetReal not allowed in Instantiated"
-        );
-        f.init();
-        assert_eq!(f.step(0.0, H), fmi2OK);
     }
+    run(&f, 0.0, H, 10);
 }
 
+/// The rotor's Integer codes and `model.config` are the model's to check: an unknown
+/// `mesh.model` code passes the layer (refused at initialization, see
+/// `bad_parameters_fail_initialization_naming_the_parameter`), the codes set are read
+/// back, `model.config` is a fixed parameter.
 #[test]
-fn remaining_functions_each_called() {
+fn mesh_model_codes_and_model_config_through_the_layer() {
     let a = api();
     let f = new_fmu();
     unsafe {
-        let cats = [c"logEvents".as_ptr(), c"logCalls".as_ptr()];
-        assert_eq!(
-            (a.fmi2SetDebugLogging)(f.c, fmi2True, 2, cats.as_ptr()),
-            fmi2OK
-        );
-        let bad = [c"noSuchCategory".as_ptr()];
-        assert_eq!(
-            (a.fmi2SetDebugLogging)(f.c, fmi2True, 1, bad.as_ptr()),
-            fmi2Error
-        );
-        assert!(f.sink.contains("noSuchCategory"));
-        // all categories off, then the status ones back on
-        assert_eq!(
-            (a.fmi2SetDebugLogging)(f.c, fmi2False, 0, std::ptr::null()),
-            fmi2OK
-        );
-        let n = f.sink.0.lock().unwrap().len();
-        assert_eq!(
-            (a.fmi2SetDebugLogging)(f.c, fmi2True, 1, bad.as_ptr()),
-            fmi2Error
-        );
-        assert_eq!(
-            f.sink.0.lock().unwrap().len(),
-            n,
-            "errors are silent when switched off"
-        );
-        let status = [c"logStatusError".as_ptr(), c"logStatusDiscard".as_ptr()];
-        assert_eq!(
-            (a.fmi2SetDebugLogging)(f.c, fmi2True, 2, status.as_ptr()),
-            fmi2OK
-        );
-        // Integer, Boolean, String
-        let model = 0;
-        assert_eq!((a.fmi2SetInteger)(f.c, &VR_MESH_MODEL, 1, &model), fmi2OK);
-        // outside a declared range (ust.b: min 0, max 1): refused by the layer at once
-        let b = 2.0;
-        assert_eq!((a.fmi2SetReal)(f.c, &VR_UST_B, 1, &b), fmi2Error);
-        assert!(f.sink.contains("outside [0, 1]"), "{}", f.sink.dump());
-        // an unknown mesh.model code is accepted here and refused by the model at
-        // fmi2ExitInitializationMode (see bad_parameters_...); put a valid one back
-        let unknown = 7;
+        let (model, unknown) = (0, 7);
         assert_eq!((a.fmi2SetInteger)(f.c, &VR_MESH_MODEL, 1, &unknown), fmi2OK);
         assert_eq!((a.fmi2SetInteger)(f.c, &VR_MESH_MODEL, 1, &model), fmi2OK);
-        assert_eq!(
-            (a.fmi2SetBoolean)(f.c, std::ptr::null(), 0, std::ptr::null()),
-            fmi2OK
-        );
         let s = [c"".as_ptr()];
         assert_eq!(
             (a.fmi2SetString)(f.c, &VR_MODEL_CONFIG, 1, s.as_ptr()),
@@ -149,313 +71,25 @@ fn remaining_functions_each_called() {
             fmi2OK
         );
         assert_eq!(i, [8, 0]);
-        let mut b = [0i32; 0];
-        assert_eq!(
-            (a.fmi2GetBoolean)(f.c, std::ptr::null(), 0, b.as_mut_ptr()),
-            fmi2OK
-        );
-        let mut b1 = [0i32];
-        assert_eq!(
-            (a.fmi2GetBoolean)(f.c, &VR_SHAFT_ELEMENTS, 1, b1.as_mut_ptr()),
-            fmi2Error
-        );
-        let mut sp: [fmi2String; 1] = [std::ptr::null()];
-        assert_eq!(
-            (a.fmi2GetString)(f.c, &VR_MODEL_CONFIG, 1, sp.as_mut_ptr()),
-            fmi2OK
-        );
-        assert_eq!(CStr::from_ptr(sp[0]).to_str().unwrap(), "");
-        // strings set after init: model.config is fixed
         let s = [c"{}".as_ptr()];
         assert_eq!(
             (a.fmi2SetString)(f.c, &VR_MODEL_CONFIG, 1, s.as_ptr()),
             fmi2Error
         );
-        // unsupported / not-applicable functions
-        let mut d = 0.0;
-        let dv = 1.0;
-        assert_eq!(
-            (a.fmi2GetDirectionalDerivative)(f.c, &VR_GEAR1_Y, 1, &VR_INPUT_TORQUE, 1, &dv, &mut d),
-            fmi2Error
-        );
-        assert!(f.sink.contains("providesDirectionalDerivative"));
-        assert_eq!((a.fmi2CancelStep)(f.c), fmi2Error);
-        let mut st = fmi2OK;
-        assert_eq!(
-            (a.fmi2GetStatus)(f.c, fmi2DoStepStatus, &mut st),
-            fmi2Discard
-        );
-        let mut iv = 0;
-        assert_eq!(
-            (a.fmi2GetIntegerStatus)(f.c, fmi2DoStepStatus, &mut iv),
-            fmi2Discard
-        );
-        let mut sv: fmi2String = std::ptr::null();
-        assert_eq!(
-            (a.fmi2GetStringStatus)(f.c, fmi2PendingStatus, &mut sv),
-            fmi2Discard
-        );
-        let mut bv = 0;
-        assert_eq!(
-            (a.fmi2GetBooleanStatus)(f.c, fmi2Terminated, &mut bv),
-            fmi2Discard
-        );
-        assert_eq!((a.fmi2GetBooleanStatus)(f.c, 99, &mut bv), fmi2Error);
-        // input and output derivatives
-        let (o1, o2, slope) = (1, 2, 100.0);
-        assert_eq!(
-            (a.fmi2SetRealInputDerivatives)(f.c, &VR_INPUT_TORQUE, 1, &o1, &slope),
-            fmi2OK
-        );
-        assert_eq!(
-            (a.fmi2SetRealInputDerivatives)(f.c, &VR_INPUT_TORQUE, 1, &o2, &slope),
-            fmi2Error
-        );
-        assert_eq!(
-            (a.fmi2SetRealInputDerivatives)(f.c, &VR_GEAR1_Y, 1, &o1, &slope),
-            fmi2Error
-        );
-        let nan = f64::NAN;
-        assert_eq!(
-            (a.fmi2SetRealInputDerivatives)(f.c, &VR_INPUT_TORQUE, 1, &o1, &nan),
-            fmi2Error
-        );
-        assert_eq!(f.step(0.0, H), fmi2OK);
-        let gears = [
-            VR_GEAR1_X,
-            VR_GEAR1_Y,
-            VR_GEAR1_Z,
-            VR_GEAR2_THETA_X,
-            VR_GEAR2_THETA_Z,
-        ];
-        let orders = [1; 5];
-        let mut der = [f64::NAN; 5];
-        assert_eq!(
-            (a.fmi2GetRealOutputDerivatives)(
-                f.c,
-                gears.as_ptr(),
-                5,
-                orders.as_ptr(),
-                der.as_mut_ptr()
-            ),
-            fmi2OK
-        );
-        assert!(der.iter().all(|x| x.is_finite()));
-        let mut d2 = [f64::NAN];
-        assert_eq!(
-            (a.fmi2GetRealOutputDerivatives)(f.c, &VR_GEAR1_Y, 1, &o2, d2.as_mut_ptr()),
-            fmi2Error
-        );
-        assert_eq!(
-            (a.fmi2GetRealOutputDerivatives)(f.c, &VR_INPUT_TORQUE, 1, &o1, d2.as_mut_ptr()),
-            fmi2Error
-        );
-        assert!(d2[0].is_nan(), "no partial success");
     }
 }
 
+/// A state serialized under the rippled torque and restored in a fresh, uninitialized
+/// instance: the model is rebuilt and reports the paper case's validity warnings
+/// (fmi2Warning), and both continue bit for bit under the same signal.
 #[test]
-fn illegal_call_sequences() {
-    let a = api();
-    let f = new_fmu();
-    unsafe {
-        assert_eq!(f.step(0.0, H), fmi2Error);
-        assert!(
-            f.sink.contains("fmi2DoStep: illegal call sequence"),
-            "{}",
-            f.sink.dump()
-        );
-        assert_eq!((a.fmi2ExitInitializationMode)(f.c), fmi2Error);
-        assert_eq!((a.fmi2Terminate)(f.c), fmi2Error);
-        let mut t = 0.0;
-        assert_eq!(
-            (a.fmi2GetRealStatus)(f.c, fmi2LastSuccessfulTime, &mut t),
-            fmi2Error
-        );
-        // a rejected call changes nothing: the normal sequence still works
-        f.init();
-        assert_eq!((a.fmi2SetupExperiment)(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2Error);
-        assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2Error);
-        assert_eq!(f.step(0.0, H), fmi2OK);
-        assert_eq!((a.fmi2Terminate)(f.c), fmi2OK);
-        assert_eq!((a.fmi2Terminate)(f.c), fmi2Error);
-        assert_eq!(f.set(VR_INPUT_TORQUE, 1.0), fmi2Error);
-    }
-    assert!(
-        !f.sink
-            .0
-            .lock()
-            .unwrap()
-            .iter()
-            .any(|(_, _, m)| m.starts_with("BAD FORMAT")),
-        "the logger is always called with \"%s\""
-    );
-}
-
-#[test]
-fn null_pointers() {
-    let a = api();
-    let f = new_fmu();
-    unsafe {
-        assert_eq!((a.fmi2DoStep)(std::ptr::null_mut(), 0.0, H, 0), fmi2Error);
-        assert_eq!((a.fmi2Reset)(std::ptr::null_mut()), fmi2Error);
-        (a.fmi2FreeInstance)(std::ptr::null_mut());
-        f.init();
-        let mut v = [0.0];
-        assert_eq!(
-            (a.fmi2GetReal)(f.c, std::ptr::null(), 1, v.as_mut_ptr()),
-            fmi2Error
-        );
-        assert_eq!(
-            (a.fmi2GetReal)(f.c, &VR_GEAR1_Y, 1, std::ptr::null_mut()),
-            fmi2Error
-        );
-        assert_eq!(
-            (a.fmi2SetReal)(f.c, &VR_INPUT_TORQUE, 1, std::ptr::null()),
-            fmi2Error
-        );
-        let s = [std::ptr::null::<c_char>()];
-        assert_eq!(
-            (a.fmi2SetString)(f.c, &VR_MODEL_CONFIG, 1, s.as_ptr()),
-            fmi2Error
-        );
-        assert_eq!((a.fmi2GetFMUstate)(f.c, std::ptr::null_mut()), fmi2Error);
-        assert_eq!((a.fmi2SetFMUstate)(f.c, std::ptr::null_mut()), fmi2Error);
-        assert_eq!((a.fmi2FreeFMUstate)(f.c, std::ptr::null_mut()), fmi2OK);
-        let mut null_state: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!((a.fmi2FreeFMUstate)(f.c, &mut null_state), fmi2OK);
-        assert_eq!(
-            (a.fmi2SerializedFMUstateSize)(f.c, std::ptr::null_mut(), std::ptr::null_mut()),
-            fmi2Error
-        );
-        assert_eq!(
-            (a.fmi2GetRealStatus)(f.c, fmi2LastSuccessfulTime, std::ptr::null_mut()),
-            fmi2Error
-        );
-        assert_eq!(
-            (a.fmi2SetDebugLogging)(f.c, 1, 1, std::ptr::null()),
-            fmi2Error
-        );
-        assert!(f.sink.contains("must not be NULL"));
-        assert_eq!(f.step(0.0, H), fmi2OK, "still usable");
-    }
-}
-
-#[test]
-fn invalid_value_references_and_no_partial_success() {
-    let f = new_fmu();
-    f.init();
-    let a = api();
-    let vrs = [VR_GEAR1_Y, 9999];
-    let mut v = [-7.0, -7.0];
-    unsafe {
-        assert_eq!(
-            (a.fmi2GetReal)(f.c, vrs.as_ptr(), 2, v.as_mut_ptr()),
-            fmi2Error
-        );
-    }
-    assert_eq!(v, [-7.0, -7.0], "nothing written on failure");
-    assert!(f.sink.contains("value reference 9999"), "{}", f.sink.dump());
-    assert_eq!(f.set(4242, 1.0), fmi2Error);
-    assert!(f.sink.contains("value reference 4242"));
-    // an Integer value reference used as Real
-    assert_eq!(f.get(&[VR_SHAFT_ELEMENTS]), Err(fmi2Error));
-}
-
-#[test]
-fn non_finite_inputs_and_forbidden_sets_leave_the_instance_unchanged() {
-    let f = new_fmu();
-    f.init();
-    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        assert_eq!(f.set(VR_INPUT_TORQUE, bad), fmi2Error);
-    }
-    // a call with one good and one bad value applies neither
-    let a = api();
-    let vrs = [VR_INPUT_TORQUE, VR_INPUT_SPEED];
-    let vals = [500.0, f64::NAN];
-    assert_eq!(
-        unsafe { (a.fmi2SetReal)(f.c, vrs.as_ptr(), 2, vals.as_ptr()) },
-        fmi2Error
-    );
-    assert_eq!(
-        f.get(&[VR_INPUT_TORQUE, VR_INPUT_SPEED]).unwrap(),
-        vec![126.0, 10000.0]
-    );
-    assert!(f.sink.contains("is not finite"));
-    assert_eq!(f.set(VR_GEAR1_Y, 1.0), fmi2Error, "outputs cannot be set");
-    assert_eq!(
-        f.set(VR_MESH_FREQUENCY, 1.0),
-        fmi2Error,
-        "calculated parameters cannot be set"
-    );
-    assert_eq!(
-        f.set(VR_SHAFT_LENGTH, 2.0),
-        fmi2Error,
-        "fixed parameter after init"
-    );
-    assert!(f.sink.contains("fixed parameter"));
-    assert_eq!(f.get(&[VR_SHAFT_LENGTH]).unwrap(), vec![1.0]);
-    assert_eq!(f.set(VR_INPUT_TORQUE, 130.0), fmi2OK, "inputs can be set");
-}
-
-#[test]
-fn communication_point_and_step_size_checks() {
-    let f = new_fmu();
-    f.init();
-    assert_eq!(f.step(0.0, H), fmi2OK);
-    let before = f.get(&outputs()).unwrap();
-    assert_eq!(f.step(0.5, H), fmi2Error, "wrong communication point");
-    assert!(f.sink.contains("currentCommunicationPoint"));
-    assert_eq!(f.step(H, 0.0), fmi2Error);
-    assert_eq!(f.step(H, -H), fmi2Error);
-    assert_eq!(f.step(H, f64::NAN), fmi2Error);
-    assert_eq!(f.step(H, f64::INFINITY), fmi2Error);
-    assert_eq!(f.step(f64::NAN, H), fmi2Error);
-    assert_eq!(f.get(&outputs()).unwrap(), before, "instance unchanged");
-    // within the tolerance 1e-9·max(1,|t|)
-    assert_eq!(f.step(H * (1.0 + 1e-12), H), fmi2OK);
-    // variable step sizes
-    assert_eq!(f.step(2.0 * H, 0.5 * H), fmi2OK);
-    assert_eq!(f.step(2.5 * H, 3.0 * H), fmi2OK);
-}
-
-#[test]
-fn stop_time_is_enforced() {
-    let a = api();
-    let f = new_fmu();
-    unsafe {
-        assert_eq!(
-            (a.fmi2SetupExperiment)(f.c, 0, 0.0, 0.0, 1, 2.0 * H),
-            fmi2OK
-        );
-        assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK);
-        assert_eq!((a.fmi2ExitInitializationMode)(f.c), PAPER_INIT);
-    }
-    assert_eq!(f.step(0.0, 3.0 * H), fmi2Error);
-    assert_eq!(f.step(0.0, 2.0 * H), fmi2OK);
-}
-
-#[test]
-fn state_get_set_and_serialize_continue_bit_identically() {
+fn a_state_restored_in_a_fresh_instance_reports_the_validity_warnings() {
     let f = new_fmu();
     f.init();
     run(&f, 0.0, H, 5);
     let s = f.get_state();
     let bytes = f.serialize(s);
-    let reference = run(&f, 5.0 * H, H, 8);
-
-    // SetFMUstate on the same instance
-    assert_eq!(unsafe { (api().fmi2SetFMUstate)(f.c, s) }, fmi2OK);
-    assert_eq!(run(&f, 5.0 * H, H, 8), reference);
-
-    // GetFMUstate into an existing state overwrites it
-    let mut s2 = s;
-    assert_eq!(unsafe { (api().fmi2GetFMUstate)(f.c, &mut s2) }, fmi2OK);
-    assert_eq!(s2, s);
     f.free_state(s);
-
-    // deserialized into a fresh, uninitialized instance: the model is rebuilt, and reports
-    // its configuration's validity warnings as the first instance did at initialization
     let g = new_fmu();
     let d = g.deserialize(&bytes).unwrap();
     assert_eq!(
@@ -464,211 +98,8 @@ fn state_get_set_and_serialize_continue_bit_identically() {
         "{}",
         g.sink.dump()
     );
-    assert_eq!(run(&g, 5.0 * H, H, 8), reference);
-    assert_eq!(g.serialize(d), bytes, "serialization is deterministic");
     g.free_state(d);
-}
-
-#[test]
-fn state_of_an_instantiated_fmu_round_trips() {
-    let f = new_fmu();
-    assert_eq!(f.set(VR_INPUT_TORQUE, 50.0), fmi2OK);
-    let s = f.get_state();
-    assert_eq!(f.set(VR_INPUT_TORQUE, 60.0), fmi2OK);
-    assert_eq!(unsafe { (api().fmi2SetFMUstate)(f.c, s) }, fmi2OK);
-    f.init();
-    assert_eq!(f.get(&[VR_INPUT_TORQUE]).unwrap(), vec![50.0]);
-    f.free_state(s);
-}
-
-#[test]
-fn garbage_truncated_and_foreign_states_are_refused() {
-    let f = new_fmu();
-    f.init();
-    run(&f, 0.0, H, 2);
-    let s = f.get_state();
-    let bytes = f.serialize(s);
-    f.free_state(s);
-    assert_eq!(f.deserialize(&[]), Err(fmi2Error));
-    assert_eq!(
-        f.deserialize(b"garbage garbage garbage garbage"),
-        Err(fmi2Error)
-    );
-    assert!(f.sink.contains("bad magic"));
-    for n in [1, 8, 12, 20, bytes.len() / 2, bytes.len() - 1] {
-        assert_eq!(
-            f.deserialize(&bytes[..n]),
-            Err(fmi2Error),
-            "truncated to {n}"
-        );
-    }
-    assert!(f.sink.contains("truncated"));
-    let mut corrupt = bytes.clone();
-    let mid = corrupt.len() - 20;
-    corrupt[mid] ^= 1;
-    assert_eq!(f.deserialize(&corrupt), Err(fmi2Error));
-    assert!(f.sink.contains("checksum"));
-    // same layout, another FMU's GUID (checksum recomputed so only the GUID differs)
-    let mut foreign = bytes.clone();
-    foreign[17] = if foreign[17] == b'0' { b'1' } else { b'0' };
-    let n = foreign.len() - 8;
-    let sum = fmi_export::snapshot::fnv1a_64(&foreign[..n]);
-    foreign[n..].copy_from_slice(&sum.to_le_bytes());
-    assert_eq!(f.deserialize(&foreign), Err(fmi2Error));
-    assert!(f.sink.contains("GUID"), "{}", f.sink.dump());
-    // a wrong buffer size for SerializeFMUstate
-    let s = f.get_state();
-    let mut small = vec![0u8; 4];
-    assert_eq!(
-        unsafe { (api().fmi2SerializeFMUstate)(f.c, s, small.as_mut_ptr() as *mut c_char, 4) },
-        fmi2Error
-    );
-    // a pointer that is not an FMU state
-    let mut not_a_state = [0u64; 8];
-    assert_eq!(
-        unsafe { (api().fmi2SetFMUstate)(f.c, not_a_state.as_mut_ptr() as fmi2FMUstate) },
-        fmi2Error
-    );
-    f.free_state(s);
-    assert_eq!(f.step(2.0 * H, H), fmi2OK, "still usable");
-}
-
-#[test]
-fn many_instances_are_independent() {
-    let fmus: Vec<Fmu> = (0..16).map(|_| new_fmu()).collect();
-    for (i, f) in fmus.iter().enumerate() {
-        assert_eq!(f.set(VR_INPUT_TORQUE, 100.0 + 10.0 * i as f64), fmi2OK);
-        f.init();
-    }
-    for k in 0..5 {
-        for f in &fmus {
-            assert_eq!(f.step(k as f64 * H, H), fmi2OK);
-        }
-    }
-    let solo = new_fmu();
-    assert_eq!(solo.set(VR_INPUT_TORQUE, 100.0 + 10.0 * 3.0), fmi2OK);
-    solo.init();
-    for k in 0..5 {
-        assert_eq!(solo.step(k as f64 * H, H), fmi2OK);
-    }
-    assert_eq!(
-        fmus[3].get(&outputs()).unwrap(),
-        solo.get(&outputs()).unwrap()
-    );
-    assert_ne!(
-        fmus[0].get(&outputs()).unwrap(),
-        fmus[15].get(&outputs()).unwrap()
-    );
-}
-
-#[test]
-fn instance_created_on_one_thread_is_stepped_on_another() {
-    let f = new_fmu();
-    f.init();
-    let reference = {
-        let g = new_fmu();
-        g.init();
-        run(&g, 0.0, H, 4)
-    };
-    let rows = std::thread::spawn(move || {
-        let rows = run(&f, 0.0, H, 4);
-        drop(f); // freed on this thread too
-        rows
-    })
-    .join()
-    .unwrap();
-    assert_eq!(rows, reference);
-}
-
-#[test]
-fn instantiate_refusals() {
-    let (c, sink) = instantiate_with(fmi2ModelExchange, GUID, None, false);
-    assert!(c.is_null());
-    assert!(
-        sink.contains("fmi2ModelExchange is refused"),
-        "{}",
-        sink.dump()
-    );
-    let (c, sink) = instantiate_with(
-        fmi2CoSimulation,
-        "{00000000-0000-0000-0000-000000000000}",
-        None,
-        false,
-    );
-    assert!(c.is_null());
-    assert!(sink.contains("does not match this FMU's GUID"));
-    let (c, _) = instantiate_with(7, GUID, None, false);
-    assert!(c.is_null());
-    // NULL logger or NULL callbacks: NULL instance, nothing to report to
-    let guid = CString::new(GUID).unwrap();
-    let cbs = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    let a = api();
-    unsafe {
-        let c = (a.fmi2Instantiate)(
-            c"x".as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cbs,
-            0,
-            0,
-        );
-        assert!(c.is_null());
-        let c = (a.fmi2Instantiate)(
-            c"x".as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            std::ptr::null(),
-            0,
-            0,
-        );
-        assert!(c.is_null());
-    }
-}
-
-#[test]
-fn resource_locations() {
-    for loc in [
-        "file:///tmp/some%20dir/resources",
-        "file:/tmp/resources",
-        "file:////tmp/resources",
-        "file://localhost/tmp/resources/",
-        "",
-    ] {
-        let (c, sink) = instantiate_with(fmi2CoSimulation, GUID, Some(loc), false);
-        assert!(!c.is_null(), "{loc}");
-        assert!(!sink.contains("not usable"), "{loc}: {}", sink.dump());
-        unsafe { (api().fmi2FreeInstance)(c) };
-    }
-    // unusable: a warning, and the instance works without resources
-    let (c, sink) = instantiate_with(fmi2CoSimulation, GUID, Some("http://example.com/r"), false);
-    assert!(!c.is_null());
-    assert!(sink.contains("not usable"));
-    unsafe { (api().fmi2FreeInstance)(c) };
-}
-
-#[test]
-fn logging_on_reports_calls_and_events() {
-    let (c, sink) = instantiate_with(fmi2CoSimulation, GUID, None, true);
-    let f = Fmu { c, sink };
-    f.init();
-    assert_eq!(f.step(0.0, H), fmi2OK);
-    let log = f.sink.0.lock().unwrap();
-    assert!(
-        log.iter()
-            .any(|(_, cat, m)| cat == "logCalls" && m == "fmi2DoStep")
-    );
-    assert!(
-        log.iter()
-            .any(|(_, cat, m)| cat == "logEvents" && m.contains("initialized"))
-    );
+    assert_eq!(run(&g, 5.0 * H, H, 8), run(&f, 5.0 * H, H, 8));
 }
 
 // ---- Physics through the ABI ---------------------------------------------------------

@@ -1,8 +1,10 @@
-//! Robustness of the FMU through its C ABI: bad values of every parameter (the list read
-//! from modelDescription.xml, the rule for each from the physics), eight instances on eight
-//! threads against the same instances one after another, long runs, the divergence path,
-//! refused huge steps, loading and unloading the library, and the instantiate → free cycles
-//! that `valgrind` checks for leaks (docs/fmu.md#guarantees).
+//! Robustness of the rotor through its C ABI: bad values of every parameter (the list read
+//! from modelDescription.xml, the rule for each from the physics), bad `model.config`
+//! files, refused huge steps, long runs and the divergence path. Threads, loading and
+//! unloading the library and the leak cycles that `valgrind` checks
+//! (docs/fmu.md#guarantees) are the test kit's generic checks (`tests/fmu/conformance.rs`:
+//! `conformance_fmi2::threads_are_bit_identical_to_sequential_runs`,
+//! `loading_and_unloading_the_library_repeatedly`, `leak_cycles`).
 
 #![allow(non_upper_case_globals, clippy::type_complexity)]
 
@@ -464,54 +466,6 @@ fn huge_steps_and_tiny_solver_steps_are_refused_not_hung() {
     );
 }
 
-// ---- threads ------------------------------------------------------------------------------
-
-/// Eight instances with different inputs, stepped on eight threads at once, give exactly
-/// the outputs of the same instances stepped one after another.
-#[test]
-fn eight_threads_are_bit_identical_to_sequential_runs() {
-    const N: usize = 8;
-    const STEPS: usize = 200;
-    let make = |i: usize| {
-        let f = new_fmu();
-        assert_eq!(f.set(VR_INPUT_TORQUE, 80.0 + 15.0 * i as f64), fmi2OK);
-        assert_eq!(f.set(VR_INPUT_SPEED, 6000.0 + 700.0 * i as f64), fmi2OK);
-        f.init();
-        f
-    };
-    let drive = |f: &Fmu, i: usize| -> Vec<Vec<u64>> {
-        let outs = outputs();
-        let mut rows = Vec::with_capacity(STEPS);
-        for k in 0..STEPS {
-            let t = k as f64 * H;
-            let u = 100.0 + 10.0 * i as f64 + 20.0 * (2.0 * std::f64::consts::PI * 32.0 * t).sin();
-            assert_eq!(f.set(VR_INPUT_TORQUE, u), fmi2OK);
-            assert_eq!(f.step(t, H), fmi2OK, "{}", f.sink.dump());
-            rows.push(f.get(&outs).unwrap().iter().map(|x| x.to_bits()).collect());
-        }
-        rows
-    };
-    let sequential: Vec<_> = (0..N).map(|i| drive(&make(i), i)).collect();
-    let fmus: Vec<Fmu> = (0..N).map(make).collect();
-    let barrier = Arc::new(std::sync::Barrier::new(N));
-    let threads: Vec<_> = fmus
-        .into_iter()
-        .enumerate()
-        .map(|(i, f)| {
-            let barrier = barrier.clone();
-            std::thread::spawn(move || {
-                barrier.wait();
-                drive(&f, i)
-            })
-        })
-        .collect();
-    let parallel: Vec<_> = threads.into_iter().map(|t| t.join().unwrap()).collect();
-    for i in 0..N {
-        assert_eq!(parallel[i], sequential[i], "instance {i}");
-    }
-    assert_ne!(sequential[0], sequential[1]);
-}
-
 // ---- long runs and divergence -------------------------------------------------------------
 
 /// Runs `seconds` of the paper case at communication steps `h` and returns, per second,
@@ -631,96 +585,4 @@ fn a_growing_mode_is_detected_and_reported_never_nan() {
     }
     assert_eq!(lst, t);
     assert_eq!(f.step(t, h), fmi2Error, "no step in StepFailed");
-}
-
-// ---- loading, unloading, leaks ------------------------------------------------------------
-
-/// dlopen → instantiate → initialize → step → free → dlclose, repeatedly, from a copy of
-/// the library (a path of its own, so that dlclose really unloads it).
-#[test]
-fn loading_and_unloading_the_library_repeatedly_is_safe() {
-    let copy = std::env::temp_dir().join(format!("hgr_unload_{}.so", std::process::id()));
-    let file = fmi_testkit::cdylib_file_name("helical_gear_rotor");
-    std::fs::copy(fmi_testkit::library_path(&file), &copy).unwrap();
-    let path = CString::new(copy.to_str().unwrap()).unwrap();
-    for cycle in 0..20 {
-        unsafe {
-            let lib = libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
-            assert!(!lib.is_null(), "dlopen failed in cycle {cycle}");
-            let sym = |n: &std::ffi::CStr| {
-                let p = libc::dlsym(lib, n.as_ptr());
-                assert!(!p.is_null());
-                p
-            };
-            type Inst = unsafe extern "C" fn(
-                fmi2String,
-                fmi2Type,
-                fmi2String,
-                fmi2String,
-                *const fmi2CallbackFunctions,
-                fmi2Boolean,
-                fmi2Boolean,
-            ) -> C;
-            type Unary = unsafe extern "C" fn(C) -> fmi2Status;
-            type Step = unsafe extern "C" fn(C, f64, f64, fmi2Boolean) -> fmi2Status;
-            let instantiate: Inst = std::mem::transmute(sym(c"fmi2Instantiate"));
-            let enter: Unary = std::mem::transmute(sym(c"fmi2EnterInitializationMode"));
-            let exit: Unary = std::mem::transmute(sym(c"fmi2ExitInitializationMode"));
-            let step: Step = std::mem::transmute(sym(c"fmi2DoStep"));
-            let free: unsafe extern "C" fn(C) = std::mem::transmute(sym(c"fmi2FreeInstance"));
-            let sink = Arc::new(Sink::default());
-            let cbs = callbacks(&sink);
-            let guid = CString::new(GUID).unwrap();
-            let c = instantiate(
-                c"u".as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &cbs,
-                0,
-                0,
-            );
-            assert!(!c.is_null());
-            assert_eq!(enter(c), fmi2OK);
-            assert_eq!(exit(c), PAPER_INIT, "{}", sink.dump());
-            assert_eq!(step(c, 0.0, H, 1), fmi2OK);
-            free(c);
-            assert_eq!(libc::dlclose(lib), 0, "dlclose failed in cycle {cycle}");
-        }
-    }
-    std::fs::remove_file(&copy).ok();
-}
-
-/// The cycle valgrind checks (docs/fmu.md#guarantees): instantiate → initialize → step →
-/// get/serialize/deserialize/set/free the state → free, `HGR_LEAK_CYCLES` times (default
-/// 20). Under valgrind:
-/// `valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1
-///  target/release/deps/fmu-* robustness::leak_cycles --test-threads=1` with HGR_LEAK_CYCLES=1000.
-#[test]
-fn leak_cycles() {
-    let cycles: usize = std::env::var("HGR_LEAK_CYCLES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(20);
-    let a = api();
-    for _ in 0..cycles {
-        let f = new_fmu();
-        assert_eq!(set_int(&f, VR_SHAFT_ELEMENTS, 2), fmi2OK);
-        f.init();
-        assert_eq!(f.step(0.0, H), fmi2OK);
-        let s = f.get_state();
-        let b = f.serialize(s);
-        let d = f.deserialize(&b).unwrap();
-        unsafe { assert_eq!((a.fmi2SetFMUstate)(f.c, d), fmi2OK) };
-        // a refused state and a failed step allocate messages: freed too
-        assert_eq!(f.deserialize(&b[..b.len() - 1]), Err(fmi2Error));
-        assert_eq!(
-            f.get(&[VR_STRESS_VON_MISES_MAX, VR_GEAR1_Y])
-                .map(|v| v.len()),
-            Ok(2)
-        );
-        f.free_state(s);
-        f.free_state(d);
-        drop(f);
-    }
 }

@@ -1,10 +1,8 @@
 //! Helpers of the rotor FMU's FMI 3.0 C-ABI tests (`tests/fmu/fmi3_abi.rs`,
-//! `tests/sequences/fmi3.rs`): the test kit's FMI 3.0 table and log sink
+//! the test kit's generic suites): the test kit's FMI 3.0 table and log sink
 //! (`fmi_testkit::fmi3`) and instances of this package's FMU.
 
 #![allow(dead_code, non_snake_case, unused_imports, clippy::type_complexity)]
-
-pub use super::{seeded_runner, sequence_count};
 
 pub use fmi_export::fmi3::types::*;
 pub use helical_gear_rotor::rotor_fmu::variables::*;

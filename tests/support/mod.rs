@@ -29,6 +29,32 @@ pub fn api() -> &'static Api {
     fmi_testkit::fmi2::api(&fmi_testkit::cdylib_file_name("helical_gear_rotor"))
 }
 
+/// The gear displacements, the outputs whose first derivative (their velocity) the rotor
+/// provides, in value-reference order.
+pub static GEAR_DISPLACEMENTS: [u32; 12] = {
+    let mut vrs = [0; 12];
+    let mut i = 0;
+    while i < 12 {
+        vrs[i] = VR_GEAR1_X + i as u32;
+        i += 1;
+    }
+    vrs
+};
+
+/// The rotor FMU as the test kit's generic suites see it: steps of 0.1 ms, the inputs at
+/// their start values, 2 elements per shaft for a cheap model (call sequences, leak
+/// cycles), the gear displacements' first derivatives.
+pub fn target() -> fmi_testkit::Target {
+    fmi_testkit::Target {
+        library: fmi_testkit::cdylib_file_name("helical_gear_rotor"),
+        info: &MODEL_INFO,
+        step: 1e-4,
+        inputs: &[],
+        cheap: &[(VR_SHAFT_ELEMENTS, Start::Integer(2))],
+        derivative_outputs: &GEAR_DISPLACEMENTS,
+    }
+}
+
 /// Callbacks that log into `sink`.
 pub fn callbacks(sink: &Arc<Sink>) -> fmi2CallbackFunctions {
     fmi_testkit::fmi2::callbacks(Some(sink))
@@ -169,30 +195,4 @@ pub fn set_str(f: &Fmu, vr: u32, s: &str) -> fmi2Status {
     let s = CString::new(s).unwrap();
     let p = [s.as_ptr()];
     unsafe { (api().fmi2SetString)(f.c, &vr, 1, p.as_ptr()) }
-}
-
-/// The number of random call sequences per property test: `HGR_SEQUENCES` when set, else
-/// `default` (`tests/sequences/fmi2.rs`, `tests/sequences/fmi3.rs`).
-pub fn sequence_count(default: u32) -> u32 {
-    std::env::var("HGR_SEQUENCES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default)
-}
-
-/// A proptest runner of [`sequence_count`]`(default)` cases from a fixed seed (every run
-/// draws the same sequences), without failure persistence files.
-pub fn seeded_runner(seed: u8, default: u32) -> proptest::test_runner::TestRunner {
-    let config = proptest::test_runner::Config {
-        cases: sequence_count(default),
-        failure_persistence: None,
-        ..proptest::test_runner::Config::default()
-    };
-    proptest::test_runner::TestRunner::new_with_rng(
-        config,
-        proptest::test_runner::TestRng::from_seed(
-            proptest::test_runner::RngAlgorithm::ChaCha,
-            &[seed; 32],
-        ),
-    )
 }

@@ -1,8 +1,7 @@
 //! The motor cdylib through its C ABI only (dlopen/dlsym), as an FMI master drives it:
-//! the lifecycle, a closed-loop run against the physics module, FMU-state round trips
-//! that continue bit-identically, and the refusal of a foreign GUID. The exhaustive layer
-//! checks are the rotor's C-ABI tests (same runtime, rotor model); the loader is the test
-//! kit's.
+//! the motor's own behaviour (a closed-loop run and the speed-input mode against the
+//! physics module, its Integer code, its internal step limit, the refusal of the rotor's
+//! GUID). The generic checks of both ABIs are the test kit's (`conformance`, `sequences`).
 use dc_motor_pi::dc_motor::{DcMotor, Drive, MotorParams, MotorState, RPM, Shaft};
 use dc_motor_pi::variables::*;
 use fmi_export::fmi2::types::fmi2Status::*;
@@ -103,56 +102,6 @@ fn lifecycle_and_closed_loop_run_equal_the_physics_module() {
     unsafe {
         assert_eq!((api().fmi2Terminate)(c), fmi2OK);
         (api().fmi2FreeInstance)(c);
-    }
-}
-
-#[test]
-fn fmu_state_round_trips_continue_bit_identically() {
-    let a = api();
-    let c = initialized(5000.0, 10.0);
-    steps(c, 0.0, H, 300);
-    let mut s: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { (a.fmi2GetFMUstate)(c, &mut s) }, fmi2OK);
-    let reference = steps(c, 300.0 * H, H, 500);
-
-    // in memory
-    assert_eq!(unsafe { (a.fmi2SetFMUstate)(c, s) }, fmi2OK);
-    assert_eq!(steps(c, 300.0 * H, H, 500), reference);
-
-    // serialized, into a fresh instance
-    let mut size = 0;
-    assert_eq!(
-        unsafe { (a.fmi2SerializedFMUstateSize)(c, s, &mut size) },
-        fmi2OK
-    );
-    let mut bytes = vec![0u8; size];
-    assert_eq!(
-        unsafe { (a.fmi2SerializeFMUstate)(c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) },
-        fmi2OK
-    );
-    let d = initialized(0.0, 0.0);
-    let mut s2: fmi2FMUstate = std::ptr::null_mut();
-    unsafe {
-        assert_eq!(
-            (a.fmi2DeSerializeFMUstate)(d, bytes.as_ptr() as *const fmi2Byte, size, &mut s2),
-            fmi2OK
-        );
-        assert_eq!((a.fmi2SetFMUstate)(d, s2), fmi2OK);
-    }
-    assert_eq!(steps(d, 300.0 * H, H, 500), reference);
-
-    // a flipped byte is refused
-    bytes[size / 2] ^= 1;
-    let mut s3: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(
-        unsafe { (a.fmi2DeSerializeFMUstate)(d, bytes.as_ptr() as *const fmi2Byte, size, &mut s3) },
-        fmi2Error
-    );
-    unsafe {
-        (a.fmi2FreeFMUstate)(c, &mut s);
-        (a.fmi2FreeFMUstate)(d, &mut s2);
-        (a.fmi2FreeInstance)(c);
-        (a.fmi2FreeInstance)(d);
     }
 }
 
