@@ -136,6 +136,8 @@ struct System {
     constant: Constant,
     unbalances: Vec<Unbalance>,
     drive: Drive,
+    /// The model DOFs the outputs read (`outputs.rs`).
+    output_dofs: Vec<usize>,
 }
 
 /// One internal step from the state at t_n: Newmark constants (increment form, dense

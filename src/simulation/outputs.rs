@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use super::Simulation;
 use super::dense::col;
 use crate::dof::{self, global_dof};
-use crate::spec::DriveMode;
+use crate::spec::{DriveMode, RotorSpec};
 use crate::structure::bearing::bearing_force;
 use crate::structure::drive_coupling;
 use crate::structure::load_coupling::coupling_torque;
@@ -51,7 +51,7 @@ impl Simulation {
     /// Outputs at the current state.
     pub fn outputs(&self) -> Outputs {
         let k = &self.sys.constant;
-        match self.integrator.physical_at(k, &self.output_dofs()) {
+        match self.integrator.physical_at(k, &self.sys.output_dofs) {
             Some([q, qd, qdd]) => self.outputs_of(&q, &qd, &qdd),
             None => {
                 let st = self.state();
@@ -73,28 +73,7 @@ impl Simulation {
 
     /// The gear nodes (node 1 and the last node without a gear pair).
     fn gear_nodes(&self) -> (usize, usize) {
-        let spec = &self.sys.model.spec;
-        spec.gear_pair
-            .as_ref()
-            .map_or((1, spec.node_count()), |g| (g.gear1_node, g.gear2_node))
-    }
-
-    /// The model DOFs [`Self::outputs`] reads: both gear nodes, the bearings' y and z, the
-    /// drive's and the load node's θx (the mesh DOFs are those of the gear nodes).
-    fn output_dofs(&self) -> Vec<usize> {
-        let spec = &self.sys.model.spec;
-        let (n1, n2) = self.gear_nodes();
-        let mut dofs: Vec<usize> = (0..dof::NODE_DOF)
-            .flat_map(|a| [global_dof(n1, a), global_dof(n2, a)])
-            .collect();
-        for b in &spec.bearings {
-            dofs.extend([global_dof(b.node, dof::Y), global_dof(b.node, dof::Z)]);
-        }
-        dofs.push(global_dof(spec.drive_node, dof::THETA_X));
-        if let Some(l) = &spec.load_coupling {
-            dofs.push(global_dof(l.node, dof::THETA_X));
-        }
-        dofs
+        gear_nodes(&self.sys.model.spec)
     }
 
     /// Outputs from model-order q, q̇ and q̈ (only the output DOFs are read).
@@ -172,4 +151,29 @@ impl Simulation {
             drive_torque,
         }
     }
+}
+
+/// The gear nodes of `spec` (node 1 and the last node without a gear pair).
+fn gear_nodes(spec: &RotorSpec) -> (usize, usize) {
+    spec.gear_pair
+        .as_ref()
+        .map_or((1, spec.node_count()), |g| (g.gear1_node, g.gear2_node))
+}
+
+/// The model DOFs [`Simulation::outputs`] reads: both gear nodes, the bearings' y and z,
+/// the drive's and the load node's θx (the mesh DOFs are those of the gear nodes); formed
+/// once at the set-up.
+pub(super) fn output_dofs(spec: &RotorSpec) -> Vec<usize> {
+    let (n1, n2) = gear_nodes(spec);
+    let mut dofs: Vec<usize> = (0..dof::NODE_DOF)
+        .flat_map(|a| [global_dof(n1, a), global_dof(n2, a)])
+        .collect();
+    for b in &spec.bearings {
+        dofs.extend([global_dof(b.node, dof::Y), global_dof(b.node, dof::Z)]);
+    }
+    dofs.push(global_dof(spec.drive_node, dof::THETA_X));
+    if let Some(l) = &spec.load_coupling {
+        dofs.push(global_dof(l.node, dof::THETA_X));
+    }
+    dofs
 }

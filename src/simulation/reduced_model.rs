@@ -286,6 +286,8 @@ impl ReducedModel {
         for &d in dofs {
             let k = iperm[d];
             for (v, part) in out.iter_mut().zip(state) {
+                // r entries: the bounds of `part[j]` are checked once, not in the sum.
+                let part = &part[..r];
                 v[d] = (0..r).map(|j| self.basis.t[j * n + k] * part[j]).sum();
             }
         }

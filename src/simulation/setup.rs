@@ -9,6 +9,7 @@ use super::constant::{Constant, solver_order};
 use super::drive::Drive;
 use super::fast::FullPath;
 use super::integrator::Integrator;
+use super::outputs;
 use super::reduced::ReducedPath;
 use super::reduced_model::{self, ReducedModel, attachment_dofs};
 use super::reference::DensePath;
@@ -185,6 +186,7 @@ impl Simulation {
                     ecc_idx,
                     drive_dof,
                 },
+                output_dofs: outputs::output_dofs(&model.spec),
                 model,
                 options,
                 unbalances,

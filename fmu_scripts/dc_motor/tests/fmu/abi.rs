@@ -1,8 +1,7 @@
 //! The motor cdylib through its C ABI only (dlopen/dlsym), as an FMI master drives it:
-//! the lifecycle, a closed-loop run against the physics module, FMU-state round trips
-//! that continue bit-identically, and the refusal of a foreign GUID. The exhaustive layer
-//! checks are the rotor's C-ABI tests (same runtime, rotor model); the loader is the test
-//! kit's.
+//! the motor's own behaviour (a closed-loop run and the speed-input mode against the
+//! physics module, its Integer code, its internal step limit, the refusal of the rotor's
+//! GUID). The generic checks of both ABIs are the test kit's (`conformance`, `sequences`).
 use dc_motor_pi::dc_motor::{DcMotor, Drive, MotorParams, MotorState, RPM, Shaft};
 use dc_motor_pi::variables::*;
 use fmi_export::fmi2::types::fmi2Status::*;
@@ -107,62 +106,37 @@ fn lifecycle_and_closed_loop_run_equal_the_physics_module() {
 }
 
 #[test]
-fn fmu_state_round_trips_continue_bit_identically() {
-    let a = api();
-    let c = initialized(5000.0, 10.0);
-    steps(c, 0.0, H, 300);
-    let mut s: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { (a.fmi2GetFMUstate)(c, &mut s) }, fmi2OK);
-    let reference = steps(c, 300.0 * H, H, 500);
-
-    // in memory
-    assert_eq!(unsafe { (a.fmi2SetFMUstate)(c, s) }, fmi2OK);
-    assert_eq!(steps(c, 300.0 * H, H, 500), reference);
-
-    // serialized, into a fresh instance
-    let mut size = 0;
-    assert_eq!(
-        unsafe { (a.fmi2SerializedFMUstateSize)(c, s, &mut size) },
-        fmi2OK
-    );
-    let mut bytes = vec![0u8; size];
-    assert_eq!(
-        unsafe { (a.fmi2SerializeFMUstate)(c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) },
-        fmi2OK
-    );
-    let d = initialized(0.0, 0.0);
-    let mut s2: fmi2FMUstate = std::ptr::null_mut();
-    unsafe {
-        assert_eq!(
-            (a.fmi2DeSerializeFMUstate)(d, bytes.as_ptr() as *const fmi2Byte, size, &mut s2),
-            fmi2OK
-        );
-        assert_eq!((a.fmi2SetFMUstate)(d, s2), fmi2OK);
-    }
-    assert_eq!(steps(d, 300.0 * H, H, 500), reference);
-
-    // a flipped byte is refused
-    bytes[size / 2] ^= 1;
-    let mut s3: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(
-        unsafe { (a.fmi2DeSerializeFMUstate)(d, bytes.as_ptr() as *const fmi2Byte, size, &mut s3) },
-        fmi2Error
-    );
-    unsafe {
-        (a.fmi2FreeFMUstate)(c, &mut s);
-        (a.fmi2FreeFMUstate)(d, &mut s2);
-        (a.fmi2FreeInstance)(c);
-        (a.fmi2FreeInstance)(d);
-    }
-}
-
-#[test]
 fn the_rotor_guid_is_refused() {
     // The rotor FMU's GUID, as its modelDescription in this repository writes it.
     let xml = include_str!("../../../../modelDescription/modelDescription.xml");
     let rotor = fmi_build::guid::written_guid(xml).expect("a guid");
     assert_ne!(rotor, GUID);
     assert!(instantiate(rotor).is_null());
+}
+
+#[test]
+fn huge_steps_and_tiny_solver_steps_are_refused_not_hung() {
+    // 1e300 s, or 1 ms with solver.dt = 5e-324 s, would need more RK4 substeps than there
+    // are: refused before anything changes (fmi2Error), naming the limit.
+    let a = api();
+    let c = initialized(3000.0, 0.0);
+    let before = outputs(c);
+    assert_eq!(
+        unsafe { (a.fmi2DoStep)(c, 0.0, 1e300, fmi2True) },
+        fmi2Error
+    );
+    assert_eq!(outputs(c), before);
+    assert_eq!(unsafe { (a.fmi2DoStep)(c, 0.0, H, fmi2True) }, fmi2OK);
+    let (d, sink) = instantiate_logged(GUID);
+    unsafe {
+        assert_eq!((a.fmi2EnterInitializationMode)(d), fmi2OK);
+        assert_eq!((a.fmi2SetReal)(d, &VR_SOLVER_DT, 1, &5e-324), fmi2OK);
+        assert_eq!((a.fmi2ExitInitializationMode)(d), fmi2OK);
+        assert_eq!((a.fmi2DoStep)(d, 0.0, 1e-3, fmi2True), fmi2Error);
+        assert!(sink.contains("RK4 substeps"), "{}", sink.dump());
+        (a.fmi2FreeInstance)(c);
+        (a.fmi2FreeInstance)(d);
+    }
 }
 
 #[test]
