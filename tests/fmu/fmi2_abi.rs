@@ -279,9 +279,7 @@ fn bad_parameter_case(
     fix: impl Fn(&Fmu) -> fmi2Status,
 ) {
     let a = api();
-    let (c, sink) = instantiate_with(fmi2CoSimulation, GUID, resources, false);
-    assert!(!c.is_null());
-    let f = Fmu { c, sink };
+    let f = Fmu::with(&target(), resources, false);
     unsafe {
         assert_eq!((a.fmi2SetupExperiment)(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK);
@@ -321,21 +319,21 @@ fn bad_parameters_fail_initialization_naming_the_parameter() {
     );
     bad_parameter_case(
         None,
-        |f| set_int(f, VR_MESH_MODEL, 7),
+        |f| f.set_int(VR_MESH_MODEL, 7),
         &["mesh.model = 7", "unknown code"],
-        |f| set_int(f, VR_MESH_MODEL, 1),
+        |f| f.set_int(VR_MESH_MODEL, 1),
     );
     bad_parameter_case(
         None,
-        |f| set_int(f, VR_SHAFT_ELEMENTS, 3),
+        |f| f.set_int(VR_SHAFT_ELEMENTS, 3),
         &["shaft.elements = 3", "even"],
-        |f| set_int(f, VR_SHAFT_ELEMENTS, 8),
+        |f| f.set_int(VR_SHAFT_ELEMENTS, 8),
     );
     bad_parameter_case(
         None,
-        |f| set_int(f, VR_UNBALANCE_MODEL, -1),
+        |f| f.set_int(VR_UNBALANCE_MODEL, -1),
         &["unbalance.model = -1"],
-        |f| set_int(f, VR_UNBALANCE_MODEL, 2),
+        |f| f.set_int(VR_UNBALANCE_MODEL, 2),
     );
     bad_parameter_case(
         None,
@@ -346,26 +344,26 @@ fn bad_parameters_fail_initialization_naming_the_parameter() {
     // a pair that cannot mesh: the library's geometry error with the parameters' context
     bad_parameter_case(
         None,
-        |f| set_int(f, VR_GEAR1_TEETH, 5),
+        |f| f.set_int(VR_GEAR1_TEETH, 5),
         &["gear_pair.gears", "gear1.teeth"],
-        |f| set_int(f, VR_GEAR1_TEETH, 17),
+        |f| f.set_int(VR_GEAR1_TEETH, 17),
     );
     let res = resources_uri();
     bad_parameter_case(
         Some(&res),
-        |f| set_str(f, VR_MODEL_CONFIG, "missing.json"),
+        |f| f.set_str(VR_MODEL_CONFIG, "missing.json"),
         &[
             "model.config = \"missing.json\"",
             concat!("resources", "/missing.json"),
         ],
-        |f| set_str(f, VR_MODEL_CONFIG, ""),
+        |f| f.set_str(VR_MODEL_CONFIG, ""),
     );
     // no resources directory: a relative model.config cannot be resolved
     bad_parameter_case(
         None,
-        |f| set_str(f, VR_MODEL_CONFIG, "paper_case.json"),
+        |f| f.set_str(VR_MODEL_CONFIG, "paper_case.json"),
         &["model.config = \"paper_case.json\"", "resources"],
-        |f| set_str(f, VR_MODEL_CONFIG, ""),
+        |f| f.set_str(VR_MODEL_CONFIG, ""),
     );
     // a malformed file: the message names the path and the line
     let dir = std::env::temp_dir().join(format!("hgr_abi_{}", std::process::id()));
@@ -375,9 +373,9 @@ fn bad_parameters_fail_initialization_naming_the_parameter() {
     let bad = bad.to_str().unwrap().to_owned();
     bad_parameter_case(
         None,
-        |f| set_str(f, VR_MODEL_CONFIG, &bad),
+        |f| f.set_str(VR_MODEL_CONFIG, &bad),
         &["model.config", "bad.json", "line 3"],
-        |f| set_str(f, VR_MODEL_CONFIG, ""),
+        |f| f.set_str(VR_MODEL_CONFIG, ""),
     );
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -405,9 +403,8 @@ fn model_config_paper_case_equals_the_parameters() {
     };
     let res = resources_uri();
     let relative = {
-        let (c, sink) = instantiate_with(fmi2CoSimulation, GUID, Some(&res), false);
-        let f = Fmu { c, sink };
-        assert_eq!(set_str(&f, VR_MODEL_CONFIG, "paper_case.json"), fmi2OK);
+        let f = Fmu::with(&target(), Some(&res), false);
+        assert_eq!(f.set_str(VR_MODEL_CONFIG, "paper_case.json"), fmi2OK);
         f.init();
         run_signal(&f, 6)
     };
@@ -415,7 +412,7 @@ fn model_config_paper_case_equals_the_parameters() {
     let absolute = {
         let f = new_fmu();
         let path = format!("{}/resources/paper_case.json", env!("CARGO_MANIFEST_DIR"));
-        assert_eq!(set_str(&f, VR_MODEL_CONFIG, &path), fmi2OK);
+        assert_eq!(f.set_str(VR_MODEL_CONFIG, &path), fmi2OK);
         // overridden parameters are not used: a bad shaft.radius does not matter
         assert_eq!(f.set(VR_SHAFT_RADIUS, -1.0), fmi2OK);
         f.init();
@@ -544,7 +541,7 @@ fn torque_driven_fmu_integrates_its_own_speed() {
     unsafe {
         assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK);
     }
-    assert_eq!(set_int(&f, VR_DRIVE_MODE, 1), fmi2OK);
+    assert_eq!(f.set_int(VR_DRIVE_MODE, 1), fmi2OK);
     assert_eq!(f.set(VR_LOAD_INERTIA, 0.5), fmi2OK);
     assert_eq!(f.set(VR_INPUT_SPEED, 1000.0), fmi2OK);
     assert_eq!(f.set(VR_LOAD_TORQUE, 150.0), fmi2OK);

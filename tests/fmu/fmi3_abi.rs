@@ -28,45 +28,25 @@ fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
 }
 
-/// `n` steps of [`H`] on the 3.0 instance from `t0` (torque at each step's start); the
-/// outputs after each step as bit patterns. Checks fmi3DoStep's output arguments.
-fn run3(f: &Fmu3, t0: f64, n: usize) -> (Vec<Vec<u64>>, f64) {
-    let outs = outputs3();
-    let mut t = t0;
-    let mut rows = Vec::with_capacity(n);
-    for _ in 0..n {
-        assert_eq!(f.set(VR_INPUT_TORQUE, torque(t)), fmi3OK);
-        let (s, o) = f.step(t, H);
-        assert_eq!(s, fmi3OK, "t = {t}: {}", f.sink.dump());
-        assert_eq!(
-            o,
-            StepOut {
-                event_handling_needed: fmi3False,
-                terminate_simulation: fmi3False,
-                early_return: fmi3False,
-                last_successful_time: t + H,
-            },
-            "t = {t}"
-        );
-        t += H;
-        rows.push(bits(&f.get(&outs).unwrap()));
+/// The inputs at step start `t`: the rippled drive torque, the others at their start values.
+fn signal(vr: u32, t: f64) -> f64 {
+    if vr == VR_INPUT_TORQUE {
+        torque(t)
+    } else {
+        crate::support::target().input_value(vr)
     }
-    (rows, t)
+}
+
+/// `n` steps of [`H`] on the 3.0 instance from `t0`; the outputs after each step as bit
+/// patterns and the time reached (fmi3DoStep's output arguments checked).
+fn run3(f: &Fmu3, t0: f64, n: usize) -> (Vec<Vec<u64>>, f64) {
+    f.run_signal(t0, H, n, signal)
 }
 
 /// The same on a 2.0 instance (fmi2SetReal before each fmi2DoStep, no input derivatives:
 /// the input is held over the step, as in FMI 3.0 without intermediate update).
 fn run2(f: &crate::support::Fmu, t0: f64, n: usize) -> (Vec<Vec<u64>>, f64) {
-    let outs = outputs3();
-    let mut t = t0;
-    let mut rows = Vec::with_capacity(n);
-    for _ in 0..n {
-        assert_eq!(f.set(VR_INPUT_TORQUE, torque(t)), crate::support::fmi2OK);
-        assert_eq!(f.step(t, H), crate::support::fmi2OK, "{}", f.sink.dump());
-        t += H;
-        rows.push(bits(&f.get(&outs).unwrap()));
-    }
-    (rows, t)
+    f.run_signal(t0, H, n, signal)
 }
 
 /// FMI 3.0 and FMI 2.0 of one library, paper's case, 0.05 s in steps of 1 ms with a

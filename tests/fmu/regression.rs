@@ -151,7 +151,7 @@ fn paper_case_with_torque_ripple_is_bit_identical() {
 #[test]
 fn reduced_model_with_torque_ripple_is_bit_identical() {
     let f = new_fmu();
-    assert_eq!(set_int(&f, VR_SOLVER_REDUCTION, 40), fmi2OK);
+    assert_eq!(f.set_int(VR_SOLVER_REDUCTION, 40), fmi2OK);
     f.init();
     check(
         "reduced, m = 40",

@@ -384,7 +384,7 @@ fn every_integer_parameter_refuses_invalid_codes_naming_itself() {
             unsafe {
                 assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK);
             }
-            assert_eq!(set_int(&f, v.vr, x), fmi2OK, "{what}");
+            assert_eq!(f.set_int(v.vr, x), fmi2OK, "{what}");
             let exit = unsafe { (a.fmi2ExitInitializationMode)(f.c) };
             assert!(initialized(exit) || exit == fmi2Error, "{what}");
             if let Some(r) = refuse {
@@ -426,11 +426,11 @@ fn bad_model_config_files_fail_initialization_naming_model_config() {
     for c in &cases {
         let f = new_fmu();
         unsafe { assert_eq!((a.fmi2EnterInitializationMode)(f.c), fmi2OK) };
-        assert_eq!(set_str(&f, VR_MODEL_CONFIG, c), fmi2OK);
+        assert_eq!(f.set_str(VR_MODEL_CONFIG, c), fmi2OK);
         let exit = unsafe { (a.fmi2ExitInitializationMode)(f.c) };
         assert_eq!(exit, fmi2Error, "{c}");
         assert!(f.sink.contains("model.config"), "{c}: {}", f.sink.dump());
-        assert_eq!(set_str(&f, VR_MODEL_CONFIG, ""), fmi2OK);
+        assert_eq!(f.set_str(VR_MODEL_CONFIG, ""), fmi2OK);
         assert_eq!(unsafe { (a.fmi2ExitInitializationMode)(f.c) }, PAPER_INIT);
     }
     std::fs::remove_dir_all(&dir).ok();
@@ -514,7 +514,7 @@ fn twenty_seconds_of_the_paper_case_stay_bounded_with_and_without_the_paper_term
     let seconds = long_seconds();
     for faithful in [0, 1] {
         let f = new_fmu();
-        assert_eq!(set_int(&f, VR_UNBALANCE_PAPER_FAITHFUL, faithful), fmi2OK);
+        assert_eq!(f.set_int(VR_UNBALANCE_PAPER_FAITHFUL, faithful), fmi2OK);
         f.init();
         let started = std::time::Instant::now();
         let w = long_run(&f, seconds, 1e-3);

@@ -105,7 +105,7 @@ fn contact_outputs_through_the_fmu_at_standstill() {
         let f = new_fmu();
         assert_eq!(f.set(VR_INPUT_SPEED, 0.0), fmi2OK);
         assert_eq!(f.set(VR_INPUT_TORQUE, TORQUE), fmi2OK);
-        assert_eq!(set_int(&f, VR_UNBALANCE_MODEL, 0), fmi2OK);
+        assert_eq!(f.set_int(VR_UNBALANCE_MODEL, 0), fmi2OK);
         assert_eq!(f.set(VR_GEAR_APPLICATION_FACTOR, k_a), fmi2OK);
         f.init();
         f.get(&[
@@ -570,7 +570,7 @@ fn root_outputs_through_the_fmu_at_standstill() {
         let f = new_fmu();
         assert_eq!(f.set(VR_INPUT_SPEED, 0.0), fmi2OK);
         assert_eq!(f.set(VR_INPUT_TORQUE, TORQUE), fmi2OK);
-        assert_eq!(set_int(&f, VR_UNBALANCE_MODEL, 0), fmi2OK);
+        assert_eq!(f.set_int(VR_UNBALANCE_MODEL, 0), fmi2OK);
         if let Some(l) = limit {
             assert_eq!(f.set(VR_GEAR_BENDING_LIMIT, l), fmi2OK);
         }
@@ -626,7 +626,7 @@ fn unloaded_pair_has_the_capped_bending_safety() {
     let f = new_fmu();
     assert_eq!(f.set(VR_INPUT_SPEED, 0.0), fmi2OK);
     assert_eq!(f.set(VR_INPUT_TORQUE, 0.0), fmi2OK);
-    assert_eq!(set_int(&f, VR_UNBALANCE_MODEL, 0), fmi2OK);
+    assert_eq!(f.set_int(VR_UNBALANCE_MODEL, 0), fmi2OK);
     f.init();
     let v = f
         .get(&[

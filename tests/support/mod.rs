@@ -20,9 +20,7 @@ pub const PAPER_INIT: fmi2Status = fmi2Warning;
 
 /// Whether `s` is the status of a successful initialization (with or without validity
 /// warnings).
-pub fn initialized(s: fmi2Status) -> bool {
-    s == fmi2OK || s == fmi2Warning
-}
+pub use fmi_testkit::instance::fmi2::initialized;
 
 /// This package's FMU library, loaded once.
 pub fn api() -> &'static Api {
@@ -62,103 +60,22 @@ pub fn callbacks(sink: &Arc<Sink>) -> fmi2CallbackFunctions {
 
 pub use fmi2Status::*;
 
-/// An instance with its log sink; freed on drop.
-pub struct Fmu {
-    pub c: C,
-    pub sink: Arc<Sink>,
-}
-unsafe impl Send for Fmu {}
+/// An instance of this package's FMU with its log sink, freed on drop: the test kit's.
+pub type Fmu = fmi_testkit::instance::fmi2::Fmu2;
 
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { (api().fmi2FreeInstance)(self.c) }
-    }
-}
-
+/// fmi2Instantiate of this package's FMU; the instance (maybe NULL) and its sink.
 pub fn instantiate_with(
     ty: fmi2Type,
     guid: &str,
     resources: Option<&str>,
     logging_on: bool,
 ) -> (C, Arc<Sink>) {
-    let sink = Arc::new(Sink::default());
-    let cbs = callbacks(&sink);
-    let guid = CString::new(guid).unwrap();
-    let res = resources.map(|r| CString::new(r).unwrap());
-    let c = unsafe {
-        (api().fmi2Instantiate)(
-            c"inst".as_ptr(),
-            ty,
-            guid.as_ptr(),
-            res.as_ref().map_or(std::ptr::null(), |r| r.as_ptr()),
-            &cbs,
-            fmi2False,
-            logging_on.into(),
-        )
-    };
-    (c, sink)
+    fmi_testkit::instance::fmi2::instantiate(&target(), ty, guid, resources, logging_on)
 }
 
+/// A Co-Simulation instance with this build's GUID, no resources, loggingOn = false.
 pub fn new_fmu() -> Fmu {
-    let (c, sink) = instantiate_with(fmi2CoSimulation, GUID, None, false);
-    assert!(!c.is_null(), "{}", sink.dump());
-    Fmu { c, sink }
-}
-
-impl Fmu {
-    pub fn init(&self) {
-        let a = api();
-        unsafe {
-            assert_eq!((a.fmi2SetupExperiment)(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-            assert_eq!((a.fmi2EnterInitializationMode)(self.c), fmi2OK);
-            let status = (a.fmi2ExitInitializationMode)(self.c);
-            assert!(initialized(status), "{status:?}: {}", self.sink.dump());
-        }
-    }
-    pub fn get(&self, vrs: &[u32]) -> Result<Vec<f64>, fmi2Status> {
-        let mut v = vec![f64::NAN; vrs.len()];
-        match unsafe { (api().fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) } {
-            fmi2OK => Ok(v),
-            s => Err(s),
-        }
-    }
-    pub fn set(&self, vr: u32, x: f64) -> fmi2Status {
-        unsafe { (api().fmi2SetReal)(self.c, &vr, 1, &x) }
-    }
-    pub fn step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { (api().fmi2DoStep)(self.c, t, h, fmi2True) }
-    }
-    pub fn get_state(&self) -> fmi2FMUstate {
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(unsafe { (api().fmi2GetFMUstate)(self.c, &mut s) }, fmi2OK);
-        s
-    }
-    pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
-        let a = api();
-        let mut n = 0usize;
-        unsafe {
-            assert_eq!((a.fmi2SerializedFMUstateSize)(self.c, s, &mut n), fmi2OK);
-            let mut buf = vec![0u8; n];
-            assert_eq!(
-                (a.fmi2SerializeFMUstate)(self.c, s, buf.as_mut_ptr() as *mut c_char, n),
-                fmi2OK
-            );
-            buf
-        }
-    }
-    pub fn deserialize(&self, b: &[u8]) -> Result<fmi2FMUstate, fmi2Status> {
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        match unsafe {
-            (api().fmi2DeSerializeFMUstate)(self.c, b.as_ptr() as *const c_char, b.len(), &mut s)
-        } {
-            fmi2OK => Ok(s),
-            e => Err(e),
-        }
-    }
-    pub fn free_state(&self, mut s: fmi2FMUstate) {
-        assert_eq!(unsafe { (api().fmi2FreeFMUstate)(self.c, &mut s) }, fmi2OK);
-        assert!(s.is_null());
-    }
+    Fmu::new(&target())
 }
 
 /// Every output's value reference, in modelDescription order.
@@ -185,14 +102,4 @@ pub fn run(f: &Fmu, t0: f64, h: f64, n: usize) -> Vec<Vec<u64>> {
         rows.push(f.get(&outs).unwrap().iter().map(|x| x.to_bits()).collect());
     }
     rows
-}
-
-pub fn set_int(f: &Fmu, vr: u32, x: i32) -> fmi2Status {
-    unsafe { (api().fmi2SetInteger)(f.c, &vr, 1, &x) }
-}
-
-pub fn set_str(f: &Fmu, vr: u32, s: &str) -> fmi2Status {
-    let s = CString::new(s).unwrap();
-    let p = [s.as_ptr()];
-    unsafe { (api().fmi2SetString)(f.c, &vr, 1, p.as_ptr()) }
 }

@@ -170,23 +170,34 @@ impl Fmu2 {
 
     /// The same with the Real inputs at `value(vr)`.
     pub fn run_with(&self, t0: f64, n: usize, value: impl Fn(u32) -> f64) -> Vec<Vec<u64>> {
-        let (h, outs, inputs) = (
-            self.target.step,
-            self.target.outputs(),
-            self.target.real_inputs(),
-        );
+        self.run_signal(t0, self.target.step, n, |vr, _| value(vr))
+            .0
+    }
+
+    /// `n` steps of `h` from `t0` (the time accumulated as the FMU does), each Real input
+    /// set to `value(vr, t)` at the step's start t; the outputs after each step as bit
+    /// patterns, and the time reached.
+    pub fn run_signal(
+        &self,
+        t0: f64,
+        h: f64,
+        n: usize,
+        value: impl Fn(u32, f64) -> f64,
+    ) -> (Vec<Vec<u64>>, f64) {
+        let (outs, inputs) = (self.target.outputs(), self.target.real_inputs());
         let mut t = t0;
-        (0..n)
+        let rows = (0..n)
             .map(|_| {
                 for &vr in &inputs {
-                    assert_eq!(self.set(vr, value(vr)), fmi2OK, "{}", self.sink.dump());
+                    assert_eq!(self.set(vr, value(vr, t)), fmi2OK, "{}", self.sink.dump());
                 }
                 let s = self.step(t, h);
                 assert_eq!(s, fmi2OK, "t = {t}: {}", self.sink.dump());
                 t += h;
                 bits(&self.get(&outs).unwrap())
             })
-            .collect()
+            .collect();
+        (rows, t)
     }
 
     /// fmi2GetFMUstate into a new state.

@@ -204,16 +204,25 @@ impl Fmu3 {
     /// ([`Target::input_value`]), checking fmi3DoStep's output arguments; the outputs after
     /// each step as bit patterns, and the time reached.
     pub fn run(&self, t0: f64, n: usize) -> (Vec<Vec<u64>>, f64) {
-        let (h, outs, inputs) = (
-            self.target.step,
-            self.target.outputs(),
-            self.target.real_inputs(),
-        );
+        self.run_signal(t0, self.target.step, n, |vr, _| self.target.input_value(vr))
+    }
+
+    /// `n` steps of `h` from `t0` (the time accumulated as the FMU does), each Real input
+    /// set to `value(vr, t)` at the step's start t, checking fmi3DoStep's output arguments;
+    /// the outputs after each step as bit patterns, and the time reached.
+    pub fn run_signal(
+        &self,
+        t0: f64,
+        h: f64,
+        n: usize,
+        value: impl Fn(u32, f64) -> f64,
+    ) -> (Vec<Vec<u64>>, f64) {
+        let (outs, inputs) = (self.target.outputs(), self.target.real_inputs());
         let mut t = t0;
         let mut rows = Vec::with_capacity(n);
         for _ in 0..n {
             for &vr in &inputs {
-                assert_eq!(self.set(vr, self.target.input_value(vr)), fmi3OK);
+                assert_eq!(self.set(vr, value(vr, t)), fmi3OK);
             }
             let (s, o) = self.step(t, h);
             assert_eq!(s, fmi3OK, "t = {t}: {}", self.sink.dump());
