@@ -10,11 +10,13 @@
 //! # The oracle
 //! Written from the FMI 3.0.2 text (its sections "State Machine and Semantics" of the
 //! common concepts, "State Machine for Co-Simulation" and "Status Returned by Functions"),
-//! independently of
-//! `crates/fmi-export/src/fmi3/state_machine.rs`, with the value rules of [`super::oracle`]
-//! shared with FMI 2.0. An FMU on this layer has `hasEventMode = false` (eventModeUsed is
-//! refused), no structural parameters, no clocks and no intermediate update, so its states
-//! are Instantiated, Initialization Mode, Step Mode and Terminated:
+//! independently of `crates/fmi-export/src/fmi3/state_machine.rs`. This file holds the
+//! states, the calls and what FMI 3.0 says on its own; the rules it shares with FMI 2.0
+//! are in [`super::oracle`] (values), [`super::model`] (experiment, initialization,
+//! setters, steps and time), [`super::slots`] (FMU states) and [`super::logging`]. An FMU
+//! on this layer has `hasEventMode = false` (eventModeUsed is refused), no structural
+//! parameters, no clocks and no intermediate update, so its states are Instantiated,
+//! Initialization Mode, Step Mode and Terminated:
 //!
 //! * §2.3.1 (super state FMU State Settable): fmi3SetDebugLogging, fmi3Reset (→
 //!   Instantiated) and the six FMU-state functions in every state; **any call returning
@@ -55,16 +57,21 @@
 //! * Status messages are logged with loggingOn = false (the layer's policy, as the
 //!   Reference FMUs do; [`crate::conformance::fmi3`]).
 
-use super::oracle::{
-    LONGEST_STEP, Phase, computed, gettable, in_range, of_type, same_time, settable,
+use super::answer::{Answer, Expect, Status};
+use super::logging::{ILLEGAL_CALL, Logging, PANIC};
+use super::model::{self, Stepped};
+use super::oracle::{Phase, all_of_type, booleans_settable, output_derivative};
+use super::slots::{SLOTS, Slots};
+use super::strategies::{
+    cheap_sets, debug_logging, experiment, int_for, real_for, step_offset, step_size,
 };
-use super::seeded_runner;
+use super::{Stats, check};
 use crate::fmi3::{Api3, I};
-use crate::instance::fmi3::{Fmu3, initialized};
+use crate::instance::fmi3::Fmu3;
 use crate::target::Target;
 use fmi_export::fmi3::types::fmi3Status::*;
 use fmi_export::fmi3::types::*;
-use fmi_export::variables::{Causality, ModelInfo, Start, VarType};
+use fmi_export::variables::{Causality, ModelInfo, VarType};
 use proptest::prelude::*;
 use std::collections::HashMap;
 use std::ffi::{CStr, CString, c_char};
@@ -79,15 +86,41 @@ enum St {
 }
 use St::*;
 
+/// The names of the states, in the order of [`St`], for the summary.
+const STATES: &[&str] = &[
+    "Instantiated",
+    "Initialization Mode",
+    "Step Mode",
+    "Terminated",
+];
+
 /// The phase of the shared value rules.
-fn phase(s: St) -> Phase {
-    match s {
-        Instantiated => Phase::Instantiated,
-        Init => Phase::Initialization,
-        Step => Phase::Stepping,
-        Terminated => Phase::Terminated,
+impl From<St> for Phase {
+    fn from(s: St) -> Phase {
+        match s {
+            Instantiated => Phase::Instantiated,
+            Init => Phase::Initialization,
+            Step => Phase::Stepping,
+            Terminated => Phase::Terminated,
+        }
     }
 }
+
+impl From<fmi3Status> for Status {
+    fn from(s: fmi3Status) -> Status {
+        match s {
+            fmi3OK => Status::Ok,
+            fmi3Warning => Status::Warning,
+            fmi3Discard => Status::Discard,
+            fmi3Error => Status::Error,
+            fmi3Fatal => Status::Unadmitted,
+        }
+    }
+}
+
+/// What the oracle knows about the instance (what an FMU state holds), in the states of
+/// [`St`].
+type Model = model::Model<St>;
 
 /// In which states the standard lists each function (§2.3, §4.2.1). Argument checks come
 /// on top (in `run_sequence`).
@@ -119,8 +152,6 @@ fn allowed(call: &Call, s: St) -> bool {
         Call::Unsupported { .. } => false,
     }
 }
-
-const SLOTS: usize = 3;
 
 /// The functions of absent types: fmi3Get/Set{Float32, Int8, UInt8, Int16, UInt16,
 /// UInt32, Int64, UInt64, Binary}.
@@ -231,19 +262,6 @@ enum Call {
     },
 }
 
-fn specials() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        Just(0.0),
-        Just(-1.0),
-        Just(f64::NAN),
-        Just(f64::INFINITY),
-        Just(f64::NEG_INFINITY),
-        Just(1e300),
-        Just(-1e300),
-        Just(5e-324),
-    ]
-}
-
 /// Value references: every variable of the table (`time` included) and some that do not
 /// exist.
 fn vr(info: &'static ModelInfo) -> impl Strategy<Value = u32> {
@@ -254,7 +272,6 @@ fn vr(info: &'static ModelInfo) -> impl Strategy<Value = u32> {
     ]
 }
 
-/// A Float64 for `vr`: mostly near its start value, sometimes special.
 /// Value references for setters: mostly the inputs (the only variables settable in Step
 /// Mode), else any.
 fn set_vr(info: &'static ModelInfo) -> impl Strategy<Value = u32> {
@@ -265,33 +282,6 @@ fn set_vr(info: &'static ModelInfo) -> impl Strategy<Value = u32> {
         .map(|v| v.vr)
         .collect();
     prop_oneof![2 => proptest::sample::select(inputs), 1 => vr(info)]
-}
-
-fn real_for(info: &'static ModelInfo, vr: u32) -> BoxedStrategy<f64> {
-    let start = match info.variable(vr).map(|v| v.start) {
-        Some(Start::Real(x)) => x,
-        _ => 1.0,
-    };
-    let base = if start == 0.0 { 1.0 } else { start };
-    prop_oneof![
-        3 => Just(start),
-        4 => (0.5f64..1.5).prop_map(move |k| base * k),
-        2 => specials(),
-    ]
-    .boxed()
-}
-
-fn int_for(info: &'static ModelInfo, vr: u32) -> BoxedStrategy<i32> {
-    let start = match info.variable(vr).map(|v| v.start) {
-        Some(Start::Integer(i)) => i,
-        _ => 0,
-    };
-    prop_oneof![
-        4 => Just(start),
-        2 => -2i32..4,
-        1 => prop_oneof![Just(i32::MIN), Just(i32::MAX), Just(1_000_000)],
-    ]
-    .boxed()
 }
 
 fn delta() -> impl Strategy<Value = i8> {
@@ -316,23 +306,10 @@ fn call(t: &Target) -> impl Strategy<Value = Call> {
     let vr = || vr(info);
     let set_vr = || set_vr(info);
     let slot = 0..SLOTS;
-    let h = prop_oneof![
-        6 => prop_oneof![Just(1e-4), Just(2.5e-4), Just(1e-5), Just(1e-3)],
-        1 => prop_oneof![Just(0.0), Just(-1e-4), Just(f64::NAN), Just(f64::INFINITY), Just(1e300), Just(-1e300)],
-    ];
-    let offset = prop_oneof![
-        8 => Just(0.0),
-        1 => prop_oneof![Just(1e-3), Just(-1e-3), Just(f64::NAN), Just(f64::INFINITY), Just(1e300)],
-    ];
     prop_oneof![
         1 => Just(Call::GetVersion),
-        1 => (any::<bool>(), proptest::option::of(prop_oneof![Just("logCalls"), Just("logEvents"), Just("logStatusError"), Just("noSuchCategory")]))
-            .prop_map(|(on, category)| Call::SetDebugLogging { on, category }),
-        5 => (
-            proptest::option::of(prop_oneof![Just(1e-6), Just(0.0), Just(f64::NAN), Just(-1.0)]),
-            prop_oneof![6 => Just(0.0), 1 => Just(1.5), 1 => Just(-2.0), 1 => specials()],
-            proptest::option::of(prop_oneof![Just(0.01), Just(1.0), Just(-5.0), Just(f64::NAN), Just(f64::INFINITY)]),
-        ).prop_map(|(tolerance, start, stop)| Call::EnterInit { tolerance, start, stop }),
+        1 => debug_logging().prop_map(|(on, category)| Call::SetDebugLogging { on, category }),
+        5 => experiment(6).prop_map(|(tolerance, start, stop)| Call::EnterInit { tolerance, start, stop }),
         4 => Just(Call::ExitInit),
         1 => Just(Call::Terminate),
         3 => Just(Call::Reset),
@@ -359,7 +336,7 @@ fn call(t: &Target) -> impl Strategy<Value = Call> {
         1 => (slot, proptest::option::weighted(0.3, any::<usize>())).prop_map(|(slot, flip)| Call::Deserialize { slot, flip }),
         1 => (derivative_vr(t), prop_oneof![4 => Just(1), 1 => Just(0), 1 => Just(2)])
             .prop_map(|(vr, order)| Call::GetOutputDerivatives { vr, order }),
-        10 => (offset, h, any::<bool>(), proptest::option::weighted(0.03, 0usize..4))
+        10 => (step_offset(), step_size(), any::<bool>(), proptest::option::weighted(0.03, 0usize..4))
             .prop_map(|(offset, h, no_set_prior, null_out)| Call::DoStep { offset, h, no_set_prior, null_out }),
         1 => (0..UNSUPPORTED.len()).prop_map(|which| Call::Unsupported { which }),
     ]
@@ -370,17 +347,17 @@ fn call(t: &Target) -> impl Strategy<Value = Call> {
 /// fmi3ExitInitializationMode.
 fn restart(t: &Target) -> Vec<Call> {
     let mut calls = vec![Call::Reset];
-    calls.extend(t.cheap.iter().map(|&(vr, x)| match x {
-        Start::Real(x) => Call::SetFloat64 {
+    calls.extend(cheap_sets(
+        t,
+        |vr, x| Call::SetFloat64 {
             items: vec![(vr, x)],
             null: false,
             delta: 0,
         },
-        Start::Integer(i) => Call::SetInt32 {
+        |vr, i| Call::SetInt32 {
             items: vec![(vr, i)],
         },
-        other => panic!("cheap parameter {vr} = {other:?}: Real or Integer only"),
-    }));
+    ));
     calls.extend([
         Call::EnterInit {
             tolerance: None,
@@ -396,43 +373,6 @@ fn restart(t: &Target) -> Vec<Call> {
 /// would spend their calls in the Terminated of their first error.
 fn calls(t: &Target) -> impl Strategy<Value = Vec<Call>> {
     prop_oneof![10 => call(t).prop_map(|c| vec![c]), 1 => Just(restart(t))]
-}
-
-/// What the oracle knows about the instance (what an FMU state holds).
-#[derive(Clone, Debug)]
-struct Model {
-    st: St,
-    time: f64,
-    start: f64,
-    stop: Option<f64>,
-    /// A parameter or start value was set to a value the physics may refuse (building the
-    /// model may then fail), or a start time other than 0 was given.
-    maybe_bad: bool,
-    /// Whether a model has been built (fmi3ExitInitializationMode, or a computed value
-    /// read in Initialization Mode): what computed values in Terminated come from.
-    has_model: bool,
-}
-
-impl Model {
-    fn new() -> Self {
-        Model {
-            st: Instantiated,
-            time: 0.0,
-            start: 0.0,
-            stop: None,
-            maybe_bad: false,
-            has_model: false,
-        }
-    }
-}
-
-#[derive(Default)]
-struct Stats {
-    calls: std::cell::Cell<usize>,
-    ok_steps: std::cell::Cell<usize>,
-    errors: std::cell::Cell<usize>,
-    /// Calls made in Instantiated, Initialization Mode, Step Mode, Terminated.
-    in_state: [std::cell::Cell<usize>; 4],
 }
 
 /// One call of an absent-type getter or setter.
@@ -504,26 +444,21 @@ unsafe fn unsupported(t: &Target, a: &Api3, c: I, which: usize) -> fmi3Status {
         }
     }
 }
-
 /// Runs one sequence and checks every status against the oracle.
 fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCaseError> {
     let info = t.info;
     let time = t.independent();
     let f = Fmu3::new(t);
     let a = f.api;
-    let mut m = Model::new();
+    let mut m = Model::new(Instantiated);
     let mut states: [fmi3FMUState; SLOTS] = [std::ptr::null_mut(); SLOTS];
-    // what each slot holds: the oracle's model at the time it was taken
-    let mut taken: [Option<Model>; SLOTS] = [None, None, None];
-    let mut bytes: [Option<(Vec<u8>, Model)>; SLOTS] = [None, None, None];
+    let mut slots: Slots<Model> = Slots::default();
     // output bits read at the current communication point (Step Mode, Terminated)
     let mut seen_outputs: HashMap<u32, u64> = HashMap::new();
-    // whether logStatusError / logStatusDiscard are on (on from the start; fmi3SetDebugLogging)
-    let (mut log_error, mut log_discard) = (true, true);
+    // whether logStatusError / logStatusDiscard are on (fmi3SetDebugLogging)
+    let mut logging = Logging::default();
     for (k, call) in calls.iter().enumerate() {
-        stats.calls.set(stats.calls.get() + 1);
-        let cell = &stats.in_state[m.st as usize];
-        cell.set(cell.get() + 1);
+        stats.call(m.st as usize);
         let before = m.clone();
         let seen = f.sink.len();
         let logged = |text: &str| f.sink.contains_since(seen, text);
@@ -535,8 +470,8 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                 f.sink.dump()
             )
         };
-        // the status the oracle expects when the call is allowed (None: several are
-        // acceptable, checked in the arm)
+        let (in_force, logged, ctx) = (logging, &logged, &ctx);
+        let answer = move |s: fmi3Status| Answer::new(s, in_force, logged, ctx);
         let s: fmi3Status = unsafe {
             match call {
                 Call::GetVersion => {
@@ -553,17 +488,7 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                         p.as_ptr()
                     };
                     let s = (a.fmi3SetDebugLogging)(f.c, (*on).into(), p.len(), ptr);
-                    let want = if *category == Some("noSuchCategory") {
-                        fmi3Error
-                    } else {
-                        fmi3OK
-                    };
-                    prop_assert_eq!(s, want, "{}", ctx(s));
-                    match category {
-                        None => (log_error, log_discard) = (*on, *on),
-                        Some("logStatusError") => log_error = *on,
-                        _ => {}
-                    }
+                    answer(s).expect(logging.set_debug_logging(*on, *category))?;
                     s
                 }
                 Call::EnterInit {
@@ -579,56 +504,31 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                         stop.is_some().into(),
                         stop.unwrap_or(0.0),
                     );
-                    if ok_here {
-                        let good = start.is_finite()
-                            && stop.is_none_or(|t| !t.is_nan() && t >= *start)
-                            && tolerance.is_none_or(|t| t.is_finite() && t > 0.0);
-                        prop_assert_eq!(s, if good { fmi3OK } else { fmi3Error }, "{}", ctx(s));
-                        if good {
-                            m.st = Init;
-                            m.start = *start;
-                            m.time = *start;
-                            m.stop = *stop;
-                            if *start != 0.0 {
-                                m.maybe_bad = true; // the model may refuse a start time
-                            }
-                        }
+                    // the experiment comes with fmi3EnterInitializationMode
+                    if ok_here && m.experiment(*tolerance, *start, *stop, &answer(s))? {
+                        m.st = Init;
                     }
                     s
                 }
                 Call::ExitInit => {
                     let s = (a.fmi3ExitInitializationMode)(f.c);
-                    if ok_here {
-                        // fmi3Warning: initialized, with validity warnings (the paper's
-                        // case has them; the parameters set may remove them).
-                        if m.maybe_bad {
-                            prop_assert!(initialized(s) || s == fmi3Error, "{}", ctx(s));
-                        } else {
-                            prop_assert!(initialized(s), "{}", ctx(s));
-                        }
-                        if initialized(s) {
-                            m.st = Step;
-                            m.time = m.start;
-                            m.has_model = true;
-                            seen_outputs.clear();
-                        } else {
-                            prop_assert!(!log_error || logged("cannot be built"), "{}", ctx(s));
-                        }
+                    if ok_here && m.exit_initialization(Step, &answer(s))? {
+                        seen_outputs.clear();
                     }
                     s
                 }
                 Call::Terminate => {
                     let s = (a.fmi3Terminate)(f.c);
                     if ok_here {
-                        prop_assert_eq!(s, fmi3OK, "{}", ctx(s));
+                        answer(s).expect(Expect::Ok)?;
                         m.st = Terminated;
                     }
                     s
                 }
                 Call::Reset => {
                     let s = (a.fmi3Reset)(f.c);
-                    prop_assert_eq!(s, fmi3OK, "{}", ctx(s));
-                    m = Model::new();
+                    answer(s).expect(Expect::Ok)?;
+                    m = Model::new(Instantiated);
                     seen_outputs.clear();
                     s
                 }
@@ -641,24 +541,9 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                         out.as_mut_ptr()
                     };
                     let s = (a.fmi3GetFloat64)(f.c, vrs.as_ptr(), vrs.len(), p, n_values);
-                    let args_ok = n_values == vrs.len() && (!*null || vrs.is_empty());
-                    let each: Vec<Option<bool>> = vrs
-                        .iter()
-                        .map(|&v| gettable(info, v, phase(m.st), m.has_model))
-                        .collect();
-                    let valid = args_ok && each.iter().all(|g| *g == Some(true));
-                    let computed = vrs.iter().any(|&v| computed(info, v));
-                    if !valid {
-                        prop_assert_eq!(s, fmi3Error, "{}", ctx(s));
-                    } else if m.st == Init && computed && m.maybe_bad {
-                        prop_assert!(s == fmi3OK || s == fmi3Error, "{}", ctx(s));
-                    } else {
-                        prop_assert_eq!(s, fmi3OK, "{}", ctx(s));
-                    }
+                    let args = n_values == vrs.len() && (!*null || vrs.is_empty());
+                    m.get_reals(info, vrs, args, &answer(s))?;
                     if s == fmi3OK {
-                        if m.st == Init && computed {
-                            m.has_model = true;
-                        }
                         for (&v, &x) in vrs.iter().zip(&out) {
                             prop_assert!(x.is_finite(), "non-finite value {out:?}: {}", ctx(s));
                             if Some(v) == time {
@@ -684,8 +569,8 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                     let mut out = vec![0i32; vrs.len()];
                     let s =
                         (a.fmi3GetInt32)(f.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), vrs.len());
-                    let valid = vrs.iter().all(|&v| of_type(info, v, VarType::Integer));
-                    prop_assert_eq!(s, if valid { fmi3OK } else { fmi3Error }, "{}", ctx(s));
+                    let valid = all_of_type(info, vrs, VarType::Integer);
+                    answer(s).expect(Expect::ok_if(valid))?;
                     s
                 }
                 Call::GetBoolean { vrs } => {
@@ -697,8 +582,8 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                         out.as_mut_ptr(),
                         vrs.len(),
                     );
-                    let valid = vrs.iter().all(|&v| of_type(info, v, VarType::Boolean));
-                    prop_assert_eq!(s, if valid { fmi3OK } else { fmi3Error }, "{}", ctx(s));
+                    let valid = all_of_type(info, vrs, VarType::Boolean);
+                    answer(s).expect(Expect::ok_if(valid))?;
                     if s == fmi3OK {
                         prop_assert!(out.iter().all(|&b| b <= 1), "a C bool is 0 or 1");
                     }
@@ -713,8 +598,8 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                         out.as_mut_ptr(),
                         vrs.len(),
                     );
-                    let valid = vrs.iter().all(|&v| of_type(info, v, VarType::String));
-                    prop_assert_eq!(s, if valid { fmi3OK } else { fmi3Error }, "{}", ctx(s));
+                    let valid = all_of_type(info, vrs, VarType::String);
+                    answer(s).expect(Expect::ok_if(valid))?;
                     if s == fmi3OK {
                         prop_assert!(out.iter().all(|p| !p.is_null()));
                     }
@@ -725,8 +610,7 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                     let s = absent(a, f.c, get, *which, vrs);
                     if ok_here {
                         // no variable has these types: only an empty request succeeds
-                        let want = if vrs.is_empty() { fmi3OK } else { fmi3Error };
-                        prop_assert_eq!(s, want, "{}", ctx(s));
+                        answer(s).expect(Expect::ok_if(vrs.is_empty()))?;
                     }
                     s
                 }
@@ -742,19 +626,8 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                     };
                     let s = (a.fmi3SetFloat64)(f.c, vrs.as_ptr(), vrs.len(), p, n_values);
                     if ok_here {
-                        let valid = n_values == vrs.len()
-                            && (!*null || items.is_empty())
-                            && items.iter().all(|&(v, x)| {
-                                of_type(info, v, VarType::Real)
-                                    && settable(info, v, phase(m.st))
-                                    && x.is_finite()
-                                    && in_range(info, v, x)
-                            });
-                        prop_assert_eq!(s, if valid { fmi3OK } else { fmi3Error }, "{}", ctx(s));
-                        // parameters and the inputs' start values are built from
-                        if valid && !items.is_empty() && matches!(m.st, Instantiated | Init) {
-                            m.maybe_bad = true;
-                        }
+                        let args = n_values == vrs.len() && (!*null || items.is_empty());
+                        m.set_reals(info, items, args, &answer(s))?;
                     }
                     s
                 }
@@ -764,15 +637,7 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                     let s =
                         (a.fmi3SetInt32)(f.c, vrs.as_ptr(), vrs.len(), vals.as_ptr(), vals.len());
                     if ok_here {
-                        let valid = items.iter().all(|&(v, x)| {
-                            of_type(info, v, VarType::Integer)
-                                && settable(info, v, phase(m.st))
-                                && in_range(info, v, f64::from(x))
-                        });
-                        prop_assert_eq!(s, if valid { fmi3OK } else { fmi3Error }, "{}", ctx(s));
-                        if valid && !items.is_empty() {
-                            m.maybe_bad = true;
-                        }
+                        m.set_integers(info, items, &answer(s))?;
                     }
                     s
                 }
@@ -781,10 +646,8 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                     let s =
                         (a.fmi3SetBoolean)(f.c, vrs.as_ptr(), vrs.len(), vals.as_ptr(), vals.len());
                     if ok_here {
-                        let valid = vrs.iter().all(|&v| {
-                            of_type(info, v, VarType::Boolean) && settable(info, v, phase(m.st))
-                        });
-                        prop_assert_eq!(s, if valid { fmi3OK } else { fmi3Error }, "{}", ctx(s));
+                        let valid = booleans_settable(info, vrs, m.phase());
+                        answer(s).expect(Expect::ok_if(valid))?;
                     }
                     s
                 }
@@ -793,12 +656,7 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                     let p = [text.as_ptr()];
                     let s = (a.fmi3SetString)(f.c, vr, 1, p.as_ptr(), 1);
                     if ok_here {
-                        let valid =
-                            of_type(info, *vr, VarType::String) && settable(info, *vr, phase(m.st));
-                        prop_assert_eq!(s, if valid { fmi3OK } else { fmi3Error }, "{}", ctx(s));
-                        if valid {
-                            m.maybe_bad = true;
-                        }
+                        m.set_string(info, *vr, &answer(s))?;
                     }
                     s
                 }
@@ -810,103 +668,55 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                     };
                     let s = (a.fmi3GetFMUState)(f.c, p);
                     if *null {
-                        prop_assert_eq!(s, fmi3Error, "{}", ctx(s));
+                        answer(s).expect(Expect::Error)?;
                     } else {
-                        prop_assert_eq!(s, fmi3OK, "{}", ctx(s));
-                        taken[*slot] = Some(m.clone());
+                        slots.get(*slot, &m, &answer(s))?;
                     }
                     s
                 }
                 Call::SetState { slot } => {
                     let s = (a.fmi3SetFMUState)(f.c, states[*slot]);
-                    match &taken[*slot] {
-                        None => prop_assert_eq!(s, fmi3Error, "{}", ctx(s)),
-                        Some(t) => {
-                            // fmi3Warning when the model is rebuilt for the state and
-                            // reports its validity warnings.
-                            prop_assert!(initialized(s), "{}", ctx(s));
-                            m = t.clone();
-                            seen_outputs.clear();
-                        }
+                    if let Some(held) = slots.set(*slot, &answer(s))? {
+                        m = held;
+                        seen_outputs.clear();
                     }
                     s
                 }
                 Call::FreeState { slot } => {
                     let s = (a.fmi3FreeFMUState)(f.c, &mut states[*slot]);
-                    prop_assert_eq!(s, fmi3OK, "{}", ctx(s));
-                    prop_assert!(states[*slot].is_null());
-                    taken[*slot] = None;
+                    slots.free(*slot, states[*slot].is_null(), &answer(s))?;
                     s
                 }
                 Call::Serialize { slot, wrong_size } => {
                     let mut n = 0usize;
                     let s = (a.fmi3SerializedFMUStateSize)(f.c, states[*slot], &mut n);
-                    match &taken[*slot] {
-                        None => {
-                            prop_assert_eq!(s, fmi3Error, "{}", ctx(s));
-                            s
-                        }
-                        Some(t) => {
-                            prop_assert_eq!(s, fmi3OK, "{}", ctx(s));
-                            let size = if *wrong_size { n + 1 } else { n };
-                            let mut buf = vec![0u8; size];
-                            let s = (a.fmi3SerializeFMUState)(
-                                f.c,
-                                states[*slot],
-                                buf.as_mut_ptr(),
-                                size,
-                            );
-                            if *wrong_size {
-                                prop_assert_eq!(s, fmi3Error, "{}", ctx(s));
-                            } else {
-                                prop_assert_eq!(s, fmi3OK, "{}", ctx(s));
-                                bytes[*slot] = Some((buf, t.clone()));
-                            }
-                            s
-                        }
+                    if slots.size(*slot, &answer(s))? {
+                        let size = if *wrong_size { n + 1 } else { n };
+                        let mut buf = vec![0u8; size];
+                        let s =
+                            (a.fmi3SerializeFMUState)(f.c, states[*slot], buf.as_mut_ptr(), size);
+                        slots.serialize(*slot, &buf, !*wrong_size, &answer(s))?;
+                        s
+                    } else {
+                        s
                     }
                 }
-                Call::Deserialize { slot, flip } => match &bytes[*slot] {
-                    None => {
-                        let s = (a.fmi3DeserializeFMUState)(
-                            f.c,
-                            std::ptr::null(),
-                            16,
-                            &mut states[*slot],
-                        );
-                        prop_assert_eq!(s, fmi3Error, "{}", ctx(s));
-                        s
-                    }
-                    Some((b, t)) => {
-                        let mut b = b.clone();
-                        if let Some(i) = flip {
-                            let i = i % b.len();
-                            b[i] ^= 0x01;
-                        }
-                        let s = (a.fmi3DeserializeFMUState)(
-                            f.c,
-                            b.as_ptr(),
-                            b.len(),
-                            &mut states[*slot],
-                        );
-                        if flip.is_some() {
-                            prop_assert_eq!(s, fmi3Error, "corrupted bytes accepted: {}", ctx(s));
-                        } else {
-                            prop_assert_eq!(s, fmi3OK, "{}", ctx(s));
-                            taken[*slot] = Some(t.clone());
-                        }
-                        s
-                    }
-                },
+                Call::Deserialize { slot, flip } => {
+                    let b = slots.bytes(*slot, *flip);
+                    let (p, n) = match &b {
+                        None => (std::ptr::null(), 16),
+                        Some(b) => (b.as_ptr(), b.len()),
+                    };
+                    let s = (a.fmi3DeserializeFMUState)(f.c, p, n, &mut states[*slot]);
+                    slots.deserialize(*slot, *flip, &answer(s))?;
+                    s
+                }
                 Call::GetOutputDerivatives { vr, order } => {
                     let mut out = f64::NAN;
                     let s = (a.fmi3GetOutputDerivatives)(f.c, vr, 1, order, &mut out, 1);
                     if ok_here {
-                        // the derivatives the model provides (a model needed)
-                        let valid = (1..=info.max_output_derivative_order).contains(order)
-                            && t.derivative_outputs.contains(vr)
-                            && m.has_model;
-                        prop_assert_eq!(s, if valid { fmi3OK } else { fmi3Error }, "{}", ctx(s));
+                        let valid = output_derivative(t, *vr, *order, m.has_model);
+                        answer(s).expect(Expect::ok_if(valid))?;
                     }
                     if s == fmi3OK {
                         prop_assert!(out.is_finite());
@@ -943,69 +753,49 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
                     };
                     let s = (a.fmi3DoStep)(f.c, t, *h, (*no_set_prior).into(), pe, pt, pr, pl);
                     if ok_here {
-                        let t1 = m.time + h;
-                        let valid = null_out.is_none()
-                            && t.is_finite()
-                            && same_time(t, m.time)
-                            && h.is_finite()
-                            && *h > 0.0
-                            && !m.stop.is_some_and(|stop| t1 > stop && !same_time(t1, stop))
-                            && *h < LONGEST_STEP; // huge steps are refused (internal step limit)
-                        if valid && s == fmi3Error && m.maybe_bad {
-                            // a model built from the parameters set may refuse the step
-                            // (its internal step limit), saying so
-                            prop_assert!(!log_error || logged("is refused"), "{}", ctx(s));
-                        } else if valid {
-                            // fmi3Warning: an explicit solver.dt that aliases the mesh;
-                            // fmi3Discard: a diverging step, rolled back.
-                            prop_assert!(
-                                s == fmi3OK || s == fmi3Warning || s == fmi3Discard,
-                                "{}",
-                                ctx(s)
-                            );
+                        // the four output arguments must not be NULL
+                        let legal = null_out.is_none() && m.step_legal(t, *h);
+                        let stepped = m.step(legal, *h, &answer(s))?;
+                        if matches!(stepped, Stepped::Advanced | Stepped::Discarded) {
+                            // no event, no termination, no early return; lastSuccessfulTime
+                            // is the time after the step, or before a discarded one
                             prop_assert_eq!(
                                 (e, term, early),
                                 (fmi3False, fmi3False, fmi3False),
                                 "{}",
                                 ctx(s)
                             );
-                            if s == fmi3Discard {
-                                prop_assert_eq!(last, m.time, "{}", ctx(s));
-                                prop_assert!(!log_discard || logged("failed at t ="), "{}", ctx(s));
-                            } else {
-                                prop_assert_eq!(last, t1, "{}", ctx(s));
-                                m.time = t1;
-                                seen_outputs.clear();
-                                stats.ok_steps.set(stats.ok_steps.get() + 1);
-                            }
-                        } else {
-                            prop_assert_eq!(s, fmi3Error, "{}", ctx(s));
+                            prop_assert_eq!(last, m.time, "{}", ctx(s));
+                        }
+                        if stepped == Stepped::Advanced {
+                            seen_outputs.clear();
+                            stats.ok_step();
                         }
                     }
                     s
                 }
                 Call::Unsupported { which } => {
                     let s = unsupported(t, a, f.c, *which);
-                    prop_assert_eq!(s, fmi3Error, "{}", ctx(s));
-                    let name = UNSUPPORTED[*which];
-                    prop_assert!(!log_error || logged(&format!("{name}: ")), "{}", ctx(s));
+                    answer(s).expect(Expect::Error)?;
+                    answer(s).error_logged(&format!("{}: ", UNSUPPORTED[*which]))?;
                     s
                 }
             }
         };
         prop_assert!(s != fmi3Fatal, "{}", ctx(s));
         if !ok_here {
-            prop_assert_eq!(s, fmi3Error, "not allowed in this state: {}", ctx(s));
+            let ans = answer(s);
+            ans.expect_because(Expect::Error, "not allowed in this state")?;
             if !matches!(call, Call::Unsupported { .. }) {
-                prop_assert!(!log_error || logged("illegal call sequence"), "{}", ctx(s));
+                ans.error_logged(ILLEGAL_CALL)?;
             }
         }
         // §2.3.1: every fmi3Error enters Terminated; nothing else changes the state here
         if s == fmi3Error {
             m.st = Terminated;
-            stats.errors.set(stats.errors.get() + 1);
+            stats.error();
         }
-        prop_assert!(!logged("panic"), "{}", ctx(s));
+        prop_assert!(!logged(PANIC), "{}", ctx(s));
     }
     for s in &mut states {
         let st = unsafe { (a.fmi3FreeFMUState)(f.c, s) };
@@ -1014,43 +804,40 @@ fn run_sequence(t: &Target, calls: &[Call], stats: &Stats) -> Result<(), TestCas
     Ok(())
 }
 
-fn check(t: &Target, name: &str, seed: u8, default: u32, prefix: Vec<Call>, min_ok_steps: usize) {
-    let mut runner = seeded_runner(seed, default);
-    let stats = Stats::default();
-    let started = std::time::Instant::now();
-    let result = runner.run(&proptest::collection::vec(calls(t), 1..40), |chunks| {
-        let mut all = prefix.clone();
-        all.extend(chunks.into_iter().flatten());
-        run_sequence(t, &all, &stats)
-    });
-    eprintln!(
-        "{name}: {} sequences, {} calls ({} fmi3Error; in Instantiated, Initialization \
-         Mode, Step Mode, Terminated: {:?}), {} successful steps in {:.1} s",
-        super::sequence_count(default),
-        stats.calls.get(),
-        stats.errors.get(),
-        stats.in_state.iter().map(|c| c.get()).collect::<Vec<_>>(),
-        stats.ok_steps.get(),
-        started.elapsed().as_secs_f64()
-    );
-    if let Err(e) = result {
-        panic!("{e}");
-    }
-    assert!(
-        stats.ok_steps.get() >= min_ok_steps,
-        "{name}: only {} successful steps",
-        stats.ok_steps.get()
+/// Runs property `name` ([`check`]): `default` sequences of 1 to 39 random calls or
+/// restarts after `prefix`, from seed `seed`.
+fn property(
+    t: &Target,
+    name: &str,
+    seed: u8,
+    default: u32,
+    prefix: Vec<Call>,
+    min_ok_steps: usize,
+) {
+    let sequences = proptest::collection::vec(calls(t), 1..40);
+    check(
+        name,
+        seed,
+        default,
+        min_ok_steps,
+        STATES,
+        sequences,
+        |chunks, stats| {
+            let mut all = prefix.clone();
+            all.extend(chunks.into_iter().flatten());
+            run_sequence(t, &all, stats)
+        },
     );
 }
 
 /// Free sequences (seed 3): the calls in every state, mostly illegal ones; `default`
 /// sequences unless `HGR_SEQUENCES` says otherwise.
 pub fn free_sequences(t: &Target, default: u32) {
-    check(t, "fmi3 free sequences", 3, default, Vec::new(), 1);
+    property(t, "fmi3 free sequences", 3, default, Vec::new(), 1);
 }
 
 /// Sequences (seed 9) that start in Step Mode with the [`Target::cheap`] parameters, so
 /// that stepping, FMU states, errors from Step Mode and recovery are exercised in depth.
 pub fn sequences_after_initialization(t: &Target, default: u32) {
-    check(t, "fmi3 after initialization", 9, default, restart(t), 100);
+    property(t, "fmi3 after initialization", 9, default, restart(t), 100);
 }
