@@ -592,9 +592,22 @@ fn property(
 }
 
 /// Free sequences (seed 1): the calls in every state, mostly illegal ones; `default`
-/// sequences unless `HGR_SEQUENCES` says otherwise.
+/// sequences unless `HGR_SEQUENCES` says otherwise. Each starts by setting the
+/// [`Target::cheap`] parameters: the state table does not depend on the model's size, and
+/// building the model is most of a sequence's cost (a random Reset returns to the start
+/// values, so larger models are built too).
 pub fn free_sequences(t: &Target, default: u32) {
-    property(t, "free sequences", 1, default, Vec::new(), 1);
+    let prefix = cheap_sets(
+        t,
+        |vr, x| Call::SetReal {
+            items: vec![(vr, x)],
+            null: false,
+        },
+        |vr, i| Call::SetInteger {
+            items: vec![(vr, i)],
+        },
+    );
+    property(t, "free sequences", 1, default, prefix, 1);
 }
 
 /// Sequences (seed 7) that start by setting the [`Target::cheap`] parameters and

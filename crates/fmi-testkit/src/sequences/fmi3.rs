@@ -831,9 +831,21 @@ fn property(
 }
 
 /// Free sequences (seed 3): the calls in every state, mostly illegal ones; `default`
-/// sequences unless `HGR_SEQUENCES` says otherwise.
+/// sequences unless `HGR_SEQUENCES` says otherwise. Each starts by setting the
+/// [`Target::cheap`] parameters, as FMI 2.0's free sequences do.
 pub fn free_sequences(t: &Target, default: u32) {
-    property(t, "fmi3 free sequences", 3, default, Vec::new(), 1);
+    let prefix = cheap_sets(
+        t,
+        |vr, x| Call::SetFloat64 {
+            items: vec![(vr, x)],
+            null: false,
+            delta: 0,
+        },
+        |vr, i| Call::SetInt32 {
+            items: vec![(vr, i)],
+        },
+    );
+    property(t, "fmi3 free sequences", 3, default, prefix, 1);
 }
 
 /// Sequences (seed 9) that start in Step Mode with the [`Target::cheap`] parameters, so
